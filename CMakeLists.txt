@@ -1,0 +1,97 @@
+cmake_minimum_required(VERSION 3.25)
+project(raytrace VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+include(CTest)
+
+find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# Designated initialisers leave padding and Vulkan's optional fields out on purpose.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+# GCC 12 at -O3 warns falsely inside std::string's operator+ (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(RT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- shaders: GLSL -> SPIR-V -> a C array, at build time ----------------------------------
+# rt_add_kernel(NAME SOURCE [DEFINES...]) makes ${NAME}.spv.h holding `const uint32_t NAME[]`.
+set(RT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+set(RT_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${RT_GENERATED_DIR})
+set(RT_KERNEL_HEADERS)
+function(rt_add_kernel name source)
+  set(header ${RT_GENERATED_DIR}/${name}.spv.h)
+  set(depfile ${RT_GENERATED_DIR}/${name}.d)
+  list(TRANSFORM ARGN PREPEND "-D" OUTPUT_VARIABLE defines)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND Vulkan::glslangValidator --target-env vulkan1.1 --quiet -I${RT_SHADER_DIR}
+            ${defines} --vn ${name} --depfile ${depfile} -o ${header} ${RT_SHADER_DIR}/${source}
+    DEPENDS ${RT_SHADER_DIR}/${source}
+    DEPFILE ${depfile}
+    COMMENT "glslangValidator ${source} -> ${name}"
+    VERBATIM)
+  set(RT_KERNEL_HEADERS ${RT_KERNEL_HEADERS} ${header} PARENT_SCOPE)
+endfunction()
+
+rt_add_kernel(traceSeedSpv trace.comp)
+
+# ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------
+add_library(raytracer STATIC
+  host/backend.cpp
+  host/method.cpp
+  host/scene/parse.cpp
+  host/scene/prepare.cpp
+  host/scene/random_scene.cpp
+  host/scene/scene_text.cpp
+  host/image/atomic_file.cpp
+  host/image/temporary_files.cpp
+  host/image/tga.cpp
+  host/image/png.cpp
+  host/image/read_image.cpp
+  host/image/write_image.cpp
+  host/cpu/seed.cpp
+  host/cpu/cpu_backend.cpp
+  host/cli/stats.cpp)
+target_include_directories(raytracer PUBLIC host shaders)
+target_link_libraries(raytracer PUBLIC glm::glm Vulkan::Headers
+                      PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json raytracer_vulkan)
+# The tutorial's float arithmetic, operation by operation: no multiply-add fusion, so the
+# CPU reference rounds exactly as the shader's `precise` operations do.
+target_compile_options(raytracer PRIVATE -ffp-contract=off)
+
+# vulkan_raii.hpp is heavy: it stays inside host/vulkan/, behind a precompiled header; its
+# objects become part of the raytracer library.
+add_library(raytracer_vulkan OBJECT
+  host/vulkan/validation.cpp
+  host/vulkan/context.cpp
+  host/vulkan/buffer.cpp
+  host/vulkan/trace_pipeline.cpp
+  host/vulkan/shaders.cpp
+  host/vulkan/gpu_backend.cpp
+  ${RT_KERNEL_HEADERS})
+target_include_directories(raytracer_vulkan PRIVATE host shaders ${RT_GENERATED_DIR})
+target_compile_definitions(raytracer_vulkan PUBLIC VULKAN_HPP_NO_CONSTRUCTORS VULKAN_HPP_NO_SMART_HANDLE)
+target_link_libraries(raytracer_vulkan PRIVATE Vulkan::Headers glm::glm)
+target_precompile_headers(raytracer_vulkan PRIVATE host/vulkan/raii.h)
+
+add_executable(raytrace host/cli/main.cpp)
+target_link_libraries(raytrace PRIVATE raytracer CLI11::CLI11)
+
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
