@@ -1,0 +1,43 @@
+// What a backend is: something that turns a scene into an image with a given method.
+// The CLI, the tests, the benchmark and the preview all render through this.
+#pragma once
+
+#include "image/image.h"
+#include "method.h"
+#include "scene/scene.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace rt {
+
+// Milliseconds spent in each phase of one render; a phase a backend does not have is 0.
+struct RenderTimings {
+    double pipeline = 0;  // kernel preparation, once per method and backend
+    double render = 0;    // upload, trace, wait
+    double readback = 0;  // from the device's buffer into the Image
+};
+
+class Backend {
+public:
+    virtual ~Backend() = default;
+    virtual Image render(const Scene& scene, Method method, RenderTimings& timings) = 0;
+    virtual std::string name() const = 0;        // "gpu" or "cpu"
+    virtual std::string deviceName() const = 0;  // what runs the kernel
+    virtual std::string driverName() const = 0;
+};
+
+enum class BackendKind { gpu, cpu };
+
+struct BackendOptions {
+    BackendKind kind = BackendKind::gpu;
+    std::optional<std::string> device;  // GPU: an index from --list-devices or part of a name
+    bool validation = false;            // GPU: Khronos validation layer; any message is an error
+    unsigned threads = 0;               // CPU: 0 means every core
+};
+
+// Creating a GPU backend is the "setup" phase: instance, device, queue.
+std::unique_ptr<Backend> makeBackend(const BackendOptions& options);
+
+}  // namespace rt

@@ -1,0 +1,126 @@
+// raytrace: scene file in, image file out. The one place where exceptions become exit codes.
+#include "backend.h"
+#include "cli/stats.h"
+#include "errors.h"
+#include "image/atomic_file.h"
+#include "image/temporary_files.h"
+#include "image/write_image.h"
+#include "method.h"
+#include "scene/parse.h"
+#include "timer.h"
+#include "vulkan/devices.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <map>
+
+namespace {
+
+using namespace rt;
+
+struct Options {
+    std::string scene;
+    std::string output;
+    BackendOptions backend;
+    std::string method = "seed";
+    bool listDevices = false;
+    bool stats = false;
+    std::string statsJson;
+};
+
+void listDevicesTo(std::ostream& out) {
+    for (const vulkan::DeviceInfo& d : vulkan::listDevices())
+        out << d.index << ": " << d.name << " (" << d.type << ", Vulkan " << d.apiVersion
+            << ", " << d.driver << (d.float64 ? ", float64" : "") << ")\n";
+}
+
+int run(const Options& options) {
+    if (options.listDevices) {
+        listDevicesTo(std::cout);
+        return 0;
+    }
+    if (options.scene.empty() || options.output.empty())
+        throw InputError("give a scene file and an output image: raytrace SCENE OUTPUT "
+                         "(see --help)");
+    const Timer total;
+    RunStats stats;
+    const Method method = methodFromName(options.method);
+    const ImageFormat format = imageFormatFor(options.output);
+
+    const Timer sceneTimer;
+    const Scene scene = loadScene(options.scene);
+    for (const std::string& warning : scene.warnings) std::cerr << "warning: " << warning << '\n';
+    checkImageFits(format, scene.width, scene.height);
+    stats.scene = sceneTimer.milliseconds();
+
+    // Opened before the render: an unwritable destination fails now, not after it.
+    AtomicFile file(options.output);
+
+    const Timer setupTimer;
+    const std::unique_ptr<Backend> backend = makeBackend(options.backend);
+    stats.setup = setupTimer.milliseconds();
+
+    const Image image = backend->render(scene, method, stats.timings);
+
+    const Timer writeTimer;
+    writeImage(image, format, file);
+    file.commit();
+    stats.write = writeTimer.milliseconds();
+    stats.total = total.milliseconds();
+
+    stats.device = backend->deviceName();
+    stats.driver = backend->driverName();
+    stats.backend = backend->name();
+    stats.method = std::string(methodInfo(method).name);
+    stats.width = scene.width;
+    stats.height = scene.height;
+    stats.spheres = scene.spheres.size();
+    stats.lights = scene.lights.size();
+    if (options.stats) printStats(stats, std::cout);
+    if (!options.statsJson.empty()) writeStatsJson(stats, options.statsJson);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    installSignalCleanup();
+    CLI::App app{"Renders a scene of the Codermind ray tracing tutorial (v1.0 format) with a "
+                 "Vulkan compute shader, or on the CPU.",
+                 "raytrace"};
+    app.footer("Exit codes: 0 done, 1 runtime failure (device, memory, file system), "
+               "2 bad input (options, scene file).");
+    Options options;
+    app.add_option("scene", options.scene, "scene file in the tutorial's v1.0 format");
+    app.add_option("output", options.output, "image to write: .tga (24-bit, as the tutorial) or .png");
+    const std::map<std::string, BackendKind> backends{{"gpu", BackendKind::gpu},
+                                                      {"cpu", BackendKind::cpu}};
+    app.add_option("--backend", options.backend.kind, "gpu (Vulkan compute, default) or cpu")
+        ->transform(CLI::CheckedTransformer(backends));
+    app.add_option("--method", options.method, "how to trace: " + methodNames())
+        ->capture_default_str();
+    app.add_option("--device", options.backend.device,
+                   "GPU to use: an index or part of a name from --list-devices");
+    app.add_flag("--list-devices", options.listDevices, "list the Vulkan devices and exit");
+    app.add_option("--threads", options.backend.threads, "CPU backend threads (default: all cores)");
+    app.add_flag("--validate", options.backend.validation,
+                 "enable the Khronos validation layer; any message fails the run");
+    app.add_flag("--stats", options.stats, "print the device and each phase's time in ms");
+    app.add_option("--stats-json", options.statsJson, "write the --stats figures as JSON");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        const int code = app.exit(error);
+        return code == 0 ? 0 : exitInputError;
+    }
+    try {
+        return run(options);
+    } catch (const InputError& error) {
+        std::cerr << "raytrace: " << error.what() << '\n';
+        return exitInputError;
+    } catch (const std::exception& error) {
+        std::cerr << "raytrace: " << error.what() << '\n';
+        return exitRuntimeError;
+    }
+}

@@ -1,0 +1,51 @@
+#include "cli/stats.h"
+
+#include "image/atomic_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <ostream>
+
+namespace rt {
+
+namespace {
+
+std::string row(const char* phase, double ms) {
+    char text[64];
+    std::snprintf(text, sizeof text, "  %-9s %9.2f ms\n", phase, ms);
+    return text;
+}
+
+}  // namespace
+
+void printStats(const RunStats& s, std::ostream& out) {
+    out << "device    " << s.device << " (" << s.driver << ")\n"
+        << "render    " << s.backend << ", method " << s.method << ", " << s.width << " x "
+        << s.height << ", " << s.spheres << " spheres, " << s.lights << " lights\n"
+        << row("scene", s.scene) << row("setup", s.setup) << row("pipeline", s.timings.pipeline)
+        << row("render", s.timings.render) << row("readback", s.timings.readback)
+        << row("write", s.write) << row("total", s.total);
+}
+
+void writeStatsJson(const RunStats& s, const std::filesystem::path& path) {
+    const nlohmann::json json = {
+        {"device", s.device},   {"driver", s.driver}, {"backend", s.backend},
+        {"method", s.method},   {"width", s.width},   {"height", s.height},
+        {"spheres", s.spheres}, {"lights", s.lights},
+        {"ms",
+         {{"scene", s.scene},
+          {"setup", s.setup},
+          {"pipeline", s.timings.pipeline},
+          {"render", s.timings.render},
+          {"readback", s.timings.readback},
+          {"write", s.write},
+          {"total", s.total}}},
+    };
+    const std::string text = json.dump(2) + "\n";
+    AtomicFile file(path);
+    file.write(std::as_bytes(std::span(text)));
+    file.commit();
+}
+
+}  // namespace rt

@@ -1,0 +1,24 @@
+// What --stats prints and --stats-json writes: the device and the milliseconds of each phase.
+#pragma once
+
+#include "backend.h"
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+
+namespace rt {
+
+struct RunStats {
+    std::string device, driver, backend, method;
+    int width = 0, height = 0;
+    std::size_t spheres = 0, lights = 0;
+    double scene = 0, setup = 0;
+    RenderTimings timings;
+    double write = 0, total = 0;
+};
+
+void printStats(const RunStats& stats, std::ostream& out);
+void writeStatsJson(const RunStats& stats, const std::filesystem::path& path);
+
+}  // namespace rt

@@ -1,0 +1,41 @@
+#include "method.h"
+
+#include "errors.h"
+
+#include <array>
+
+namespace rt {
+
+namespace {
+
+constexpr std::array methods{
+    MethodInfo{Method::seed, "seed",
+               "the tutorial as written: float, t > 0.1, 10 bounces, rays from z = -1000"},
+};
+
+}  // namespace
+
+std::span<const MethodInfo> allMethods() { return methods; }
+
+const MethodInfo& methodInfo(Method method) {
+    for (const MethodInfo& info : methods)
+        if (info.method == method) return info;
+    throw RuntimeError("unknown method id");
+}
+
+Method methodFromName(std::string_view name) {
+    for (const MethodInfo& info : methods)
+        if (info.name == name) return info.method;
+    throw InputError("unknown method '" + std::string(name) + "' (known: " + methodNames() + ")");
+}
+
+std::string methodNames() {
+    std::string names;
+    for (const MethodInfo& info : methods) {
+        if (!names.empty()) names += "|";
+        names += info.name;
+    }
+    return names;
+}
+
+}  // namespace rt

@@ -1,0 +1,43 @@
+// A storage buffer with its memory, mapped for the host for its whole life.
+#pragma once
+
+#include "vulkan/context.h"
+
+#include <cstring>
+#include <span>
+
+namespace rt::vulkan {
+
+enum class MemoryUse {
+    upload,    // host writes once, the kernel reads often: device-local if the host can map it
+    readback,  // the kernel writes, the host reads: host-cached where there is such memory
+};
+
+class Buffer {
+public:
+    Buffer(const Context& context, vk::DeviceSize size, MemoryUse use);
+
+    vk::Buffer handle() const { return *buffer_; }
+    vk::DeviceSize size() const { return size_; }
+
+    template <class T>
+    void upload(std::span<const T> data) {
+        std::memcpy(mapped_, data.data(), data.size_bytes());
+        flush();
+    }
+    // Makes the kernel's writes visible to the host, for memory that is not coherent.
+    const void* read();
+
+private:
+    void flush();
+
+    const Context& context_;
+    vk::DeviceSize size_;
+    vk::raii::Buffer buffer_;
+    std::uint32_t memoryType_;
+    vk::raii::DeviceMemory memory_;
+    bool coherent_;
+    void* mapped_;
+};
+
+}  // namespace rt::vulkan
