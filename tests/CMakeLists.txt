@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(raytrace_tests
+  support.cpp
+  atomic_file_test.cpp
+  cli_test.cpp
+  parity_test.cpp
+  parse_test.cpp
+  seed_test.cpp
+  tga_test.cpp)
+target_link_libraries(raytrace_tests PRIVATE raytracer GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(raytrace_tests PRIVATE
+  RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RT_RAYTRACE_EXE="$<TARGET_FILE:raytrace>")
+add_dependencies(raytrace_tests raytrace)
+
+# Every test runs on real lavapipe, whatever else is installed.
+set(RT_TEST_ENVIRONMENT
+  VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json)
+gtest_discover_tests(raytrace_tests
+  PROPERTIES ENVIRONMENT "${RT_TEST_ENVIRONMENT}"
+  DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,157 @@
+// host/cli/main.cpp end to end: the real program, real files, real exit codes.
+#include "image/read_image.h"
+#include "scene/parse.h"
+#include "support.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace rt {
+namespace {
+
+using test::runRaytrace;
+
+const std::string defaultScene = (test::sourceDirectory() / "scenes/codermind.txt").string();
+
+// Every GPU run here has the validation layer on: any message makes the program fail.
+TEST(Cli, RendersTheDefaultSceneToTgaOnTheGpu) {
+    const test::TemporaryDirectory directory;
+    const auto out = directory / "out.tga";
+    const auto result = runRaytrace({defaultScene, out.string(), "--validate"});
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(result.err, "");
+    const Image image = readImage(out);
+    EXPECT_EQ(image.width, 640);
+    EXPECT_EQ(image.height, 480);
+    EXPECT_EQ(image, test::render(test::cpu(), loadScene(defaultScene)));
+}
+
+TEST(Cli, TheTutorialsOwnCommandLineWorks) {
+    const test::TemporaryDirectory directory;
+    test::writeText(directory / "Scene.txt", test::readText(defaultScene));
+    const auto result =
+        runRaytrace({(directory / "Scene.txt").string(), (directory / "Output.tga").string()});
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_TRUE(std::filesystem::exists(directory / "Output.tga"));
+}
+
+TEST(Cli, RendersPngOnTheCpuBackend) {
+    const test::TemporaryDirectory directory;
+    const auto png = directory / "out.png";
+    const auto tga = directory / "out.tga";
+    ASSERT_EQ(runRaytrace({defaultScene, png.string(), "--backend", "cpu"}).exitCode, 0);
+    ASSERT_EQ(runRaytrace({defaultScene, tga.string(), "--validate"}).exitCode, 0);
+    EXPECT_EQ(readImage(png), readImage(tga));
+}
+
+TEST(Cli, ListsLavapipe) {
+    const auto result = runRaytrace({"--list-devices"});
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.out.find("0: llvmpipe"), std::string::npos) << result.out;
+}
+
+TEST(Cli, HelpNamesTheOptionsAndExitsZero) {
+    const auto result = runRaytrace({"--help"});
+    EXPECT_EQ(result.exitCode, 0);
+    for (const char* option : {"--backend", "--method", "--device", "--list-devices", "--stats",
+                               "--stats-json", "--threads", "--validate"})
+        EXPECT_NE(result.out.find(option), std::string::npos) << option;
+}
+
+TEST(Cli, StatsPrintEveryPhaseAndTheJsonHoldsTheSameKeys) {
+    const test::TemporaryDirectory directory;
+    const auto json = directory / "stats.json";
+    const auto result = runRaytrace({defaultScene, (directory / "out.tga").string(), "--stats",
+                                     "--stats-json", json.string(), "--validate"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    for (const char* phase : {"scene", "setup", "pipeline", "render", "readback", "write", "total"})
+        EXPECT_NE(result.out.find(phase), std::string::npos) << phase;
+    const auto stats = nlohmann::json::parse(test::readText(json));
+    EXPECT_EQ(stats["backend"], "gpu");
+    EXPECT_EQ(stats["method"], "seed");
+    EXPECT_EQ(stats["width"], 640);
+    EXPECT_EQ(stats["height"], 480);
+    EXPECT_EQ(stats["spheres"], 3);
+    EXPECT_EQ(stats["lights"], 2);
+    EXPECT_TRUE(std::string(stats["device"]).starts_with("llvmpipe"));
+    EXPECT_FALSE(std::string(stats["driver"]).empty());
+    double sum = 0;
+    for (const char* phase : {"scene", "setup", "pipeline", "render", "readback", "write"}) {
+        ASSERT_TRUE(stats["ms"][phase].is_number()) << phase;
+        EXPECT_GE(double(stats["ms"][phase]), 0.0) << phase;
+        sum += double(stats["ms"][phase]);
+    }
+    EXPECT_GT(double(stats["ms"]["render"]), 0.0);
+    EXPECT_GE(double(stats["ms"]["total"]), sum * 0.999);  // the phases fit inside the total
+}
+
+struct Refusal {
+    std::vector<std::string> arguments;  // {out} stands for the output path
+    int exitCode;
+    std::string message;
+    friend void PrintTo(const Refusal& r, std::ostream* out) {
+        for (const std::string& a : r.arguments) *out << a << ' ';
+        *out << "-> " << r.exitCode;
+    }
+};
+
+class CliRefuses : public testing::TestWithParam<Refusal> {};
+
+TEST_P(CliRefuses, WithItsExitCodeAndMessageAndWritesNothing) {
+    const test::TemporaryDirectory directory;
+    test::writeText(directory / "bad.txt", "Scene { Version.Major = 2; Version.Minor = 0;\n"
+                                           "NumberOfMaterials = 0; NumberOfSpheres = 0; }\n");
+    std::vector<std::string> arguments;
+    for (std::string a : GetParam().arguments) {
+        if (a == "{out}") a = (directory / "out.tga").string();
+        if (a.starts_with("{dir}")) a.replace(0, 5, directory.path().string());
+        arguments.push_back(a);
+    }
+    const auto result = runRaytrace(arguments);
+    EXPECT_EQ(result.exitCode, GetParam().exitCode) << result.err;
+    EXPECT_NE(result.err.find(GetParam().message), std::string::npos) << result.err;
+    EXPECT_FALSE(std::filesystem::exists(directory / "out.tga"));
+    // Only the scene file this test wrote is left: no temporary file either.
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(directory.path()), {}), 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliRefuses,
+    testing::Values(
+        Refusal{{"--no-such-option"}, 2, "--no-such-option"},
+        Refusal{{defaultScene}, 2, "give a scene file and an output image"},
+        Refusal{{"{dir}/missing.txt", "{out}"}, 2, "missing.txt"},
+        Refusal{{"{dir}/bad.txt", "{out}"}, 2, "bad.txt:1: Scene: unsupported version 2.0"},
+        Refusal{{defaultScene, "{out}", "--method", "magic"}, 2, "unknown method 'magic'"},
+        Refusal{{defaultScene, "{out}", "--backend", "fpga"}, 2, "fpga"},
+        Refusal{{defaultScene, "{dir}/out.jpg"}, 2, "write .tga or .png"},
+        Refusal{{defaultScene, "{dir}/no/such/dir/out.tga"}, 1, "cannot create a file"},
+        Refusal{{defaultScene, "{out}", "--device", "9"}, 2, "--device 9"},
+        Refusal{{defaultScene, "{out}", "--device", "no-such-gpu"}, 2, "no device has that name"}),
+    [](const testing::TestParamInfo<Refusal>& info) { return "case" + std::to_string(info.index); });
+
+TEST(Cli, AFailedRunLeavesAnExistingOutputUntouched) {
+    const test::TemporaryDirectory directory;
+    const auto out = directory / "out.tga";
+    test::writeText(out, "a good old image");
+    const auto result = runRaytrace({defaultScene, out.string(), "--method", "magic"});
+    EXPECT_EQ(result.exitCode, 2);
+    EXPECT_EQ(test::readText(out), "a good old image");
+}
+
+TEST(Cli, WithoutAnyVulkanDriverTheGpuFailsClearlyAndTheCpuStillWorks) {
+    const test::TemporaryDirectory directory;
+    const std::map<std::string, std::string> noDriver{{"VK_DRIVER_FILES", "/nonexistent.json"}};
+    const auto gpu = runRaytrace({defaultScene, (directory / "gpu.tga").string()}, noDriver);
+    EXPECT_EQ(gpu.exitCode, 1);
+    EXPECT_NE(gpu.err.find("no Vulkan driver"), std::string::npos) << gpu.err;
+    EXPECT_NE(gpu.err.find("--backend cpu"), std::string::npos) << gpu.err;
+    EXPECT_FALSE(std::filesystem::exists(directory / "gpu.tga"));
+    const auto cpu =
+        runRaytrace({defaultScene, (directory / "cpu.tga").string(), "--backend", "cpu"}, noDriver);
+    EXPECT_EQ(cpu.exitCode, 0) << cpu.err;
+    EXPECT_TRUE(std::filesystem::exists(directory / "cpu.tga"));
+}
+
+}  // namespace
+}  // namespace rt
