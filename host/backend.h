@@ -9,20 +9,29 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rt {
 
-// Milliseconds spent in each phase of one render; a phase a backend does not have is 0.
-struct RenderTimings {
-    double pipeline = 0;  // kernel preparation, once per method and backend
-    double render = 0;    // upload, trace, wait
-    double readback = 0;  // from the device's buffer into the Image
+// What to render, beyond the scene: everything a user can choose per image.
+struct RenderSettings {
+    Method method = Method::seed;
+};
+
+// What one render did. Milliseconds of each phase (0 for a phase a backend does not have),
+// and notes on what the backend chose and why, for --stats.
+struct RenderReport {
+    double pipelineMs = 0;  // kernel preparation, once per method and backend
+    double renderMs = 0;    // upload, trace, wait
+    double readbackMs = 0;  // from the device's buffer into the Image
+    std::vector<std::string> notes;
 };
 
 class Backend {
 public:
     virtual ~Backend() = default;
-    virtual Image render(const Scene& scene, Method method, RenderTimings& timings) = 0;
+    virtual Image render(const Scene& scene, const RenderSettings& settings,
+                         RenderReport& report) = 0;
     virtual std::string name() const = 0;        // "gpu" or "cpu"
     virtual std::string deviceName() const = 0;  // what runs the kernel
     virtual std::string driverName() const = 0;

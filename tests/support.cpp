@@ -28,8 +28,8 @@ Backend& cpu() {
 bool onLavapipe() { return gpu().deviceName().starts_with("llvmpipe"); }
 
 Image render(Backend& backend, const Scene& scene, Method method) {
-    RenderTimings timings;
-    return backend.render(scene, method, timings);
+    RenderReport report;
+    return backend.render(scene, {.method = method}, report);
 }
 
 Difference compare(const Image& a, const Image& b) {

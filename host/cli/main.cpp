@@ -61,7 +61,7 @@ int run(const Options& options) {
     const std::unique_ptr<Backend> backend = makeBackend(options.backend);
     stats.setup = setupTimer.milliseconds();
 
-    const Image image = backend->render(scene, method, stats.timings);
+    const Image image = backend->render(scene, {.method = method}, stats.report);
 
     const Timer writeTimer;
     writeImage(image, format, file);

@@ -23,22 +23,23 @@ void printStats(const RunStats& s, std::ostream& out) {
     out << "device    " << s.device << " (" << s.driver << ")\n"
         << "render    " << s.backend << ", method " << s.method << ", " << s.width << " x "
         << s.height << ", " << s.spheres << " spheres, " << s.lights << " lights\n"
-        << row("scene", s.scene) << row("setup", s.setup) << row("pipeline", s.timings.pipeline)
-        << row("render", s.timings.render) << row("readback", s.timings.readback)
+        << row("scene", s.scene) << row("setup", s.setup) << row("pipeline", s.report.pipelineMs)
+        << row("render", s.report.renderMs) << row("readback", s.report.readbackMs)
         << row("write", s.write) << row("total", s.total);
+    for (const std::string& note : s.report.notes) out << "note      " << note << '\n';
 }
 
 void writeStatsJson(const RunStats& s, const std::filesystem::path& path) {
     const nlohmann::json json = {
         {"device", s.device},   {"driver", s.driver}, {"backend", s.backend},
         {"method", s.method},   {"width", s.width},   {"height", s.height},
-        {"spheres", s.spheres}, {"lights", s.lights},
+        {"spheres", s.spheres}, {"lights", s.lights}, {"notes", s.report.notes},
         {"ms",
          {{"scene", s.scene},
           {"setup", s.setup},
-          {"pipeline", s.timings.pipeline},
-          {"render", s.timings.render},
-          {"readback", s.timings.readback},
+          {"pipeline", s.report.pipelineMs},
+          {"render", s.report.renderMs},
+          {"readback", s.report.readbackMs},
           {"write", s.write},
           {"total", s.total}}},
     };

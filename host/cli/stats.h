@@ -14,7 +14,7 @@ struct RunStats {
     int width = 0, height = 0;
     std::size_t spheres = 0, lights = 0;
     double scene = 0, setup = 0;
-    RenderTimings timings;
+    RenderReport report;
     double write = 0, total = 0;
 };
 

@@ -32,10 +32,11 @@ public:
     explicit CpuBackend(unsigned threads)
         : threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())) {}
 
-    Image render(const Scene& scene, Method method, RenderTimings& timings) override {
+    Image render(const Scene& scene, const RenderSettings& settings,
+                 RenderReport& report) override {
         const Timer timer;
         Image image(scene.width, scene.height);
-        switch (method) {
+        switch (settings.method) {
         case Method::seed: {
             const SceneBuffers buffers = prepareSeed(scene);
             renderRows(image, threads_, [&](int x, int y) {
@@ -44,7 +45,7 @@ public:
             break;
         }
         }
-        timings.render = timer.milliseconds();
+        report.renderMs = timer.milliseconds();
         return image;
     }
 

@@ -103,8 +103,9 @@ public:
         context_.checkValidation();
     }
 
-    Image render(const Scene& scene, Method method, RenderTimings& timings) override {
-        const TracePipeline& pipeline = pipelineFor(method, timings);
+    Image render(const Scene& scene, const RenderSettings& settings,
+                 RenderReport& report) override {
+        const TracePipeline& pipeline = pipelineFor(settings.method, report);
         const Timer renderTimer;
         const SceneBuffers buffers = prepareSeed(scene);
         const int tileWidth = std::min(scene.width, maxTileWidth);
@@ -119,8 +120,8 @@ public:
             copyTile(deviceScene.pixels, tile, image);
             readback += readTimer.milliseconds();
         }
-        timings.readback = readback;
-        timings.render = renderTimer.milliseconds() - readback;
+        report.readbackMs = readback;
+        report.renderMs = renderTimer.milliseconds() - readback;
         context_.checkValidation();
         return image;
     }
@@ -130,12 +131,12 @@ public:
     std::string driverName() const override { return context_.info.driver; }
 
 private:
-    const TracePipeline& pipelineFor(Method method, RenderTimings& timings) {
+    const TracePipeline& pipelineFor(Method method, RenderReport& report) {
         auto found = pipelines_.find(method);
         if (found == pipelines_.end()) {
             const Timer timer;
             found = pipelines_.try_emplace(method, context_, traceSpirv(method)).first;
-            timings.pipeline = timer.milliseconds();
+            report.pipelineMs = timer.milliseconds();
         }
         return found->second;
     }
