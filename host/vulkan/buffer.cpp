@@ -8,10 +8,11 @@ namespace {
 
 using Property = vk::MemoryPropertyFlagBits;
 
-vk::raii::Buffer createBuffer(const Context& context, vk::DeviceSize size) {
+vk::raii::Buffer createBuffer(const Context& context, vk::DeviceSize size,
+                              vk::BufferUsageFlags usage) {
     return vk::raii::Buffer(context.device, vk::BufferCreateInfo{
                                                 .size = size,
-                                                .usage = vk::BufferUsageFlagBits::eStorageBuffer,
+                                                .usage = usage,
                                                 .sharingMode = vk::SharingMode::eExclusive,
                                             });
 }
@@ -29,7 +30,7 @@ std::uint32_t chooseMemoryType(const Context& context, const vk::raii::Buffer& b
         for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i)
             if ((allowed & (1u << i)) && (memory.memoryTypes[i].propertyFlags & needed) == needed)
                 return i;
-    throw RuntimeError("the device offers no host-visible memory for a storage buffer");
+    throw RuntimeError("the device offers no host-visible memory for a buffer");
 }
 
 vk::raii::DeviceMemory allocate(const Context& context, const vk::raii::Buffer& buffer,
@@ -50,10 +51,11 @@ vk::raii::DeviceMemory allocate(const Context& context, const vk::raii::Buffer& 
 
 }  // namespace
 
-Buffer::Buffer(const Context& context, vk::DeviceSize size, MemoryUse use)
+Buffer::Buffer(const Context& context, vk::DeviceSize size, MemoryUse use,
+               vk::BufferUsageFlags usage)
     : context_(context),
       size_(size),
-      buffer_(createBuffer(context, size)),
+      buffer_(createBuffer(context, size, usage)),
       memoryType_(chooseMemoryType(context, buffer_, use)),
       memory_(allocate(context, buffer_, memoryType_)),
       coherent_(bool(context.physicalDevice.getMemoryProperties().memoryTypes[memoryType_].propertyFlags &

@@ -1,4 +1,5 @@
-// A storage buffer with its memory, mapped for the host for its whole life.
+// A buffer with its memory, mapped for the host for its whole life: a storage buffer for the
+// kernels, or a transfer source for the preview's uploads.
 #pragma once
 
 #include "vulkan/context.h"
@@ -15,7 +16,8 @@ enum class MemoryUse {
 
 class Buffer {
 public:
-    Buffer(const Context& context, vk::DeviceSize size, MemoryUse use);
+    Buffer(const Context& context, vk::DeviceSize size, MemoryUse use,
+           vk::BufferUsageFlags usage = vk::BufferUsageFlagBits::eStorageBuffer);
 
     vk::Buffer handle() const { return *buffer_; }
     vk::DeviceSize size() const { return size_; }

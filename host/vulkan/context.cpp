@@ -3,6 +3,7 @@
 #include "errors.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cstring>
@@ -46,7 +47,8 @@ bool hasLayer(const vk::raii::Context& loader, std::string_view name) {
     });
 }
 
-vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationLog* log) {
+vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationLog* log,
+                                  const std::vector<std::string>& windowExtensions = {}) {
     const vk::ApplicationInfo application{
         .pApplicationName = "raytrace",
         .applicationVersion = 1,
@@ -56,6 +58,7 @@ vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationLog
     };
     std::vector<const char*> layers;
     std::vector<const char*> extensions;
+    for (const std::string& name : windowExtensions) extensions.push_back(name.c_str());
     vk::DebugUtilsMessengerCreateInfoEXT messengerInfo;
     if (log) {
         if (!hasLayer(loader, validationLayer))
@@ -113,15 +116,43 @@ std::string lowercase(std::string text) {
     return text;
 }
 
+vk::raii::SurfaceKHR createSurface(const vk::raii::Instance& instance,
+                                   const std::optional<WindowSurface>& window) {
+    if (!window) return vk::raii::SurfaceKHR(nullptr);
+    return vk::raii::SurfaceKHR(instance, window->create(*instance));
+}
+
+// The queue family the context uses: one that computes and, for a window, also blits
+// (a graphics queue) and presents to its surface.
+std::optional<std::uint32_t> usableQueueFamily(const vk::raii::PhysicalDevice& device,
+                                               const vk::raii::SurfaceKHR& surface) {
+    const auto families = device.getQueueFamilyProperties();
+    for (std::uint32_t i = 0; i < families.size(); ++i) {
+        const vk::QueueFlags flags = families[i].queueFlags;
+        if (!(flags & vk::QueueFlagBits::eCompute)) continue;
+        if (!*surface) return i;
+        if ((flags & vk::QueueFlagBits::eGraphics) && device.getSurfaceSupportKHR(i, *surface))
+            return i;
+    }
+    return std::nullopt;
+}
+
 std::uint32_t chooseDevice(const vk::raii::Instance& instance,
-                           const std::optional<std::string>& choice) {
+                           const std::optional<std::string>& choice,
+                           const vk::raii::SurfaceKHR& surface) {
     const vk::raii::PhysicalDevices devices(instance);
     if (devices.empty()) throw RuntimeError(noDriver);
     if (!choice) {
-        for (std::uint32_t i = 0; i < devices.size(); ++i)
+        std::optional<std::uint32_t> first;
+        for (std::uint32_t i = 0; i < devices.size(); ++i) {
+            if (!usableQueueFamily(devices[i], surface)) continue;
             if (devices[i].getProperties().deviceType == vk::PhysicalDeviceType::eDiscreteGpu)
                 return i;
-        return 0;
+            if (!first) first = i;
+        }
+        if (first) return *first;
+        throw RuntimeError(*surface ? "no Vulkan device can present to this window"
+                                    : "no Vulkan device has a compute queue");
     }
     std::uint32_t index = 0;
     const auto [end, error] = std::from_chars(choice->data(), choice->data() + choice->size(), index);
@@ -137,16 +168,16 @@ std::uint32_t chooseDevice(const vk::raii::Instance& instance,
     throw InputError("--device " + *choice + ": no device has that name (see --list-devices)");
 }
 
-std::uint32_t computeQueueFamily(const vk::raii::PhysicalDevice& device) {
-    const auto families = device.getQueueFamilyProperties();
-    for (std::uint32_t i = 0; i < families.size(); ++i)
-        if (families[i].queueFlags & vk::QueueFlagBits::eCompute) return i;
+std::uint32_t chooseQueueFamily(const vk::raii::PhysicalDevice& device,
+                               const vk::raii::SurfaceKHR& surface) {
+    if (const auto family = usableQueueFamily(device, surface)) return *family;
     throw RuntimeError(std::string(device.getProperties().deviceName.data()) +
-                       " has no compute queue");
+                       (*surface ? " has no queue that can compute, blit and present to this window"
+                                 : " has no compute queue"));
 }
 
 vk::raii::Device createDevice(const vk::raii::PhysicalDevice& physicalDevice,
-                              std::uint32_t queueFamily, bool float64) {
+                              std::uint32_t queueFamily, bool float64, bool presents) {
     const float priority = 1.0f;
     const vk::DeviceQueueCreateInfo queue{
         .queueFamilyIndex = queueFamily,
@@ -154,11 +185,15 @@ vk::raii::Device createDevice(const vk::raii::PhysicalDevice& physicalDevice,
         .pQueuePriorities = &priority,
     };
     const vk::PhysicalDeviceFeatures features{.shaderFloat64 = float64};
-    return vk::raii::Device(physicalDevice, vk::DeviceCreateInfo{
-                                                .queueCreateInfoCount = 1,
-                                                .pQueueCreateInfos = &queue,
-                                                .pEnabledFeatures = &features,
-                                            });
+    const std::array<const char*, 1> swapchain{VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+    return vk::raii::Device(
+        physicalDevice, vk::DeviceCreateInfo{
+                            .queueCreateInfoCount = 1,
+                            .pQueueCreateInfos = &queue,
+                            .enabledExtensionCount = presents ? std::uint32_t(swapchain.size()) : 0,
+                            .ppEnabledExtensionNames = swapchain.data(),
+                            .pEnabledFeatures = &features,
+                        });
 }
 
 }  // namespace
@@ -172,16 +207,19 @@ std::vector<DeviceInfo> listDevices() {
     return infos;
 }
 
-Context::Context(const std::optional<std::string>& choice, bool validation)
-    : log(validation ? std::make_unique<ValidationLog>() : nullptr),
-      instance(createInstance(loader, log.get())),
+Context::Context(const ContextOptions& options)
+    : log(options.validation ? std::make_unique<ValidationLog>() : nullptr),
+      instance(createInstance(loader, log.get(),
+                              options.window ? options.window->instanceExtensions
+                                             : std::vector<std::string>{})),
       messenger(log ? vk::raii::DebugUtilsMessengerEXT(instance, log->messengerInfo())
                     : vk::raii::DebugUtilsMessengerEXT(nullptr)),
-      deviceIndex(chooseDevice(instance, choice)),
+      surface(createSurface(instance, options.window)),
+      deviceIndex(chooseDevice(instance, options.device, surface)),
       physicalDevice(std::move(vk::raii::PhysicalDevices(instance)[deviceIndex])),
       info(describe(physicalDevice, deviceIndex)),
-      queueFamily(computeQueueFamily(physicalDevice)),
-      device(createDevice(physicalDevice, queueFamily, info.float64)),
+      queueFamily(chooseQueueFamily(physicalDevice, surface)),
+      device(createDevice(physicalDevice, queueFamily, info.float64, bool(*surface))),
       queue(device, queueFamily, 0) {}
 
 void Context::checkValidation() {

@@ -1,15 +1,15 @@
 // The Vulkan objects every GPU path needs, created in declaration order and destroyed in
 // reverse by vk::raii: instance (with validation when asked), the chosen physical device,
-// a device with one compute queue.
+// a device with one compute queue. For the preview window it also holds the window's surface,
+// and its device and queue can present to it.
 #pragma once
 
+#include "vulkan/context_options.h"
 #include "vulkan/devices.h"
 #include "vulkan/validation.h"
 #include "vulkan/raii.h"
 
 #include <memory>
-#include <optional>
-#include <string>
 #include <vector>
 
 namespace rt::vulkan {
@@ -18,9 +18,7 @@ namespace rt::vulkan {
 // them in, and the reverse is the order they are destroyed in.
 class Context {
 public:
-    // choice: an index from listDevices() or part of a device name, case-insensitive;
-    // none picks the first discrete GPU, else the first device.
-    Context(const std::optional<std::string>& choice, bool validation);
+    explicit Context(const ContextOptions& options);
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
 
@@ -31,6 +29,7 @@ public:
     vk::raii::Context loader;
     vk::raii::Instance instance;
     vk::raii::DebugUtilsMessengerEXT messenger;
+    vk::raii::SurfaceKHR surface;  // null when headless
     std::uint32_t deviceIndex;
     vk::raii::PhysicalDevice physicalDevice;
     DeviceInfo info;

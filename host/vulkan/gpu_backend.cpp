@@ -84,8 +84,9 @@ struct DeviceScene {
 
 class GpuBackend final : public Backend {
 public:
-    GpuBackend(const std::optional<std::string>& device, bool validation)
-        : context_(device, validation),
+    explicit GpuBackend(std::shared_ptr<Context> context)
+        : sharedContext_(std::move(context)),
+          context_(*sharedContext_),
           commandPool_(context_.device,
                        vk::CommandPoolCreateInfo{
                            .flags = vk::CommandPoolCreateFlagBits::eResetCommandBuffer,
@@ -188,7 +189,8 @@ private:
         }
     }
 
-    Context context_;
+    std::shared_ptr<Context> sharedContext_;  // first: it outlives everything made from it
+    Context& context_;
     vk::raii::CommandPool commandPool_;
     vk::raii::CommandBuffer commandBuffer_;
     vk::raii::Fence fence_;
@@ -198,7 +200,12 @@ private:
 }  // namespace
 
 std::unique_ptr<Backend> makeGpuBackend(const std::optional<std::string>& device, bool validation) {
-    return std::make_unique<GpuBackend>(device, validation);
+    return makeGpuBackend(
+        std::make_shared<Context>(ContextOptions{.device = device, .validation = validation}));
+}
+
+std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<Context> context) {
+    return std::make_unique<GpuBackend>(std::move(context));
 }
 
 }  // namespace rt

@@ -3,11 +3,19 @@
 
 #include "backend.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 
 namespace rt {
 
+namespace vulkan {
+class Context;
+}
+
+// On a headless context of its own.
 std::unique_ptr<Backend> makeGpuBackend(const std::optional<std::string>& device, bool validation);
+// On a context it shares: the preview traces and presents on one device.
+std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<vulkan::Context> context);
 
 }  // namespace rt
