@@ -66,7 +66,12 @@ add_library(raytracer STATIC
   host/image/write_image.cpp
   host/cpu/seed.cpp
   host/cpu/cpu_backend.cpp
-  host/cli/stats.cpp)
+  host/cli/stats.cpp
+  host/preview/file_watcher.cpp
+  host/preview/keys.cpp
+  host/preview/letterbox.cpp
+  host/preview/preview_state.cpp
+  host/preview/save_name.cpp)
 target_include_directories(raytracer PUBLIC host shaders)
 target_link_libraries(raytracer PUBLIC glm::glm Vulkan::Headers
                       PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json raytracer_vulkan)

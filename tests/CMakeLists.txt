@@ -5,8 +5,13 @@ add_executable(raytrace_tests
   support.cpp
   atomic_file_test.cpp
   cli_test.cpp
+  file_watcher_test.cpp
+  keys_test.cpp
+  letterbox_test.cpp
   parity_test.cpp
   parse_test.cpp
+  preview_state_test.cpp
+  save_name_test.cpp
   seed_test.cpp
   tga_test.cpp)
 target_link_libraries(raytrace_tests PRIVATE raytracer GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -1,0 +1,30 @@
+// host/preview/keys.cpp: what each key does, and the list that F1 prints.
+#include "preview/keys.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace rt {
+namespace {
+
+TEST(Keys, LettersInEitherCaseAndThePlusAndMinusCharacters) {
+    EXPECT_EQ(actionForCharacter(U'm'), Action::cycleMethod);
+    EXPECT_EQ(actionForCharacter(U'M'), Action::cycleMethod);
+    EXPECT_EQ(actionForCharacter(U'b'), Action::switchBackend);
+    EXPECT_EQ(actionForCharacter(U'+'), Action::moreSamples);
+    EXPECT_EQ(actionForCharacter(U'-'), Action::fewerSamples);
+    EXPECT_EQ(actionForCharacter(U'S'), Action::save);
+    EXPECT_EQ(actionForCharacter(U'q'), Action::quit);
+    EXPECT_EQ(actionForCharacter(U'x'), std::nullopt);
+    EXPECT_EQ(actionForCharacter(U'\u00e9'), std::nullopt);
+}
+
+TEST(Keys, TheListNamesEveryActionOnce) {
+    for (const Action action : {Action::cycleMethod, Action::switchBackend, Action::moreSamples,
+                                Action::fewerSamples, Action::save, Action::help, Action::quit})
+        EXPECT_EQ(std::ranges::count(keyBindings(), action, &KeyBinding::action), 1);
+}
+
+}  // namespace
+}  // namespace rt
