@@ -7,6 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RT_PREVIEW "Build the --preview window where GLFW is installed" ON)
 include(CTest)
 
 find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
@@ -15,6 +16,14 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# The preview window is optional: without GLFW, --preview says it is not built in.
+if(RT_PREVIEW)
+  find_package(glfw3 3.3 QUIET)
+  if(NOT glfw3_FOUND)
+    message(STATUS "GLFW not found: raytrace is built without --preview (install libglfw3-dev)")
+    set(RT_PREVIEW OFF)
+  endif()
+endif()
 
 # Designated initialisers leave padding and Vulkan's optional fields out on purpose.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
@@ -88,6 +97,7 @@ add_library(raytracer_vulkan OBJECT
   host/vulkan/trace_pipeline.cpp
   host/vulkan/shaders.cpp
   host/vulkan/gpu_backend.cpp
+  $<$<BOOL:${RT_PREVIEW}>:host/vulkan/swapchain.cpp host/vulkan/shown_image.cpp host/vulkan/presenter.cpp>
   ${RT_KERNEL_HEADERS})
 target_include_directories(raytracer_vulkan PRIVATE host shaders ${RT_GENERATED_DIR})
 target_compile_definitions(raytracer_vulkan PUBLIC VULKAN_HPP_NO_CONSTRUCTORS VULKAN_HPP_NO_SMART_HANDLE)
@@ -96,6 +106,13 @@ target_precompile_headers(raytracer_vulkan PRIVATE host/vulkan/raii.h)
 
 add_executable(raytrace host/cli/main.cpp)
 target_link_libraries(raytrace PRIVATE raytracer CLI11::CLI11)
+if(RT_PREVIEW)
+  # The only code that sees GLFW; the headless paths never call it.
+  target_sources(raytrace PRIVATE host/preview/window.cpp host/preview/preview.cpp)
+  target_link_libraries(raytrace PRIVATE glfw)
+else()
+  target_sources(raytrace PRIVATE host/preview/preview_unavailable.cpp)
+endif()
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

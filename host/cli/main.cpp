@@ -6,6 +6,7 @@
 #include "image/temporary_files.h"
 #include "image/write_image.h"
 #include "method.h"
+#include "preview/preview.h"
 #include "scene/parse.h"
 #include "timer.h"
 #include "vulkan/devices.h"
@@ -27,6 +28,8 @@ struct Options {
     bool listDevices = false;
     bool stats = false;
     std::string statsJson;
+    bool preview = false;
+    std::optional<int> frames;
 };
 
 void listDevicesTo(std::ostream& out) {
@@ -35,9 +38,29 @@ void listDevicesTo(std::ostream& out) {
             << ", " << d.driver << (d.float64 ? ", float64" : "") << ")\n";
 }
 
+// OUTPUT, if given, is where the S key saves (and chooses the format); else SCENE's name as
+// a PNG in the current folder.
+void runPreviewOf(const Options& options) {
+    if (options.scene.empty())
+        throw InputError("give a scene file: raytrace SCENE --preview (see --help)");
+    const std::filesystem::path saveAs =
+        options.output.empty() ? std::filesystem::path(options.scene).stem().concat(".png")
+                               : std::filesystem::path(options.output);
+    imageFormatFor(saveAs);  // an unknown extension is refused now, not at the first S
+    runPreview({.scene = options.scene,
+                .saveAs = saveAs,
+                .settings = {.method = methodFromName(options.method)},
+                .backend = options.backend,
+                .frames = options.frames});
+}
+
 int run(const Options& options) {
     if (options.listDevices) {
         listDevicesTo(std::cout);
+        return 0;
+    }
+    if (options.preview) {
+        runPreviewOf(options);
         return 0;
     }
     if (options.scene.empty() || options.output.empty())
@@ -93,7 +116,9 @@ int main(int argc, char** argv) {
                "2 bad input (options, scene file).");
     Options options;
     app.add_option("scene", options.scene, "scene file in the tutorial's v1.0 format");
-    app.add_option("output", options.output, "image to write: .tga (24-bit, as the tutorial) or .png");
+    app.add_option("output", options.output,
+                   "image to write: .tga (24-bit, as the tutorial) or .png; with --preview, "
+                   "where the S key saves");
     const std::map<std::string, BackendKind> backends{{"gpu", BackendKind::gpu},
                                                       {"cpu", BackendKind::cpu}};
     app.add_option("--backend", options.backend.kind, "gpu (Vulkan compute, default) or cpu")
@@ -108,6 +133,15 @@ int main(int argc, char** argv) {
                  "enable the Khronos validation layer; any message fails the run");
     app.add_flag("--stats", options.stats, "print the device and each phase's time in ms");
     app.add_option("--stats-json", options.statsJson, "write the --stats figures as JSON");
+    CLI::Option* preview = app.add_flag(
+        "--preview", options.preview,
+        "show the render in a window that follows the scene file as it changes (F1: keys)");
+    app.add_option("--frames", options.frames,
+                   "with --preview: render and present N frames, then quit (for tests)")
+        ->check(CLI::PositiveNumber)
+        ->needs(preview);
+    for (const char* headlessOnly : {"--stats", "--stats-json"})
+        app.get_option(headlessOnly)->excludes(preview);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
