@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(raytrace_tests
   support.cpp
   atomic_file_test.cpp
+  xvfb.cpp
   cli_test.cpp
   file_watcher_test.cpp
   keys_test.cpp
@@ -11,13 +12,15 @@ add_executable(raytrace_tests
   parity_test.cpp
   parse_test.cpp
   preview_state_test.cpp
+  preview_test.cpp
   save_name_test.cpp
   seed_test.cpp
   tga_test.cpp)
 target_link_libraries(raytrace_tests PRIVATE raytracer GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(raytrace_tests PRIVATE
   RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RT_RAYTRACE_EXE="$<TARGET_FILE:raytrace>")
+  RT_RAYTRACE_EXE="$<TARGET_FILE:raytrace>"
+  RT_HAS_PREVIEW=$<BOOL:${RT_PREVIEW}>)
 add_dependencies(raytrace_tests raytrace)
 
 # Every test runs on real lavapipe, whatever else is installed.

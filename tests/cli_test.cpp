@@ -54,7 +54,8 @@ TEST(Cli, HelpNamesTheOptionsAndExitsZero) {
     const auto result = runRaytrace({"--help"});
     EXPECT_EQ(result.exitCode, 0);
     for (const char* option : {"--backend", "--method", "--device", "--list-devices", "--stats",
-                               "--stats-json", "--threads", "--validate"})
+                               "--stats-json", "--threads", "--validate", "--preview",
+                               "--frames"})
         EXPECT_NE(result.out.find(option), std::string::npos) << option;
 }
 

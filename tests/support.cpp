@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <fcntl.h>
 #include <fstream>
-#include <poll.h>
 #include <spawn.h>
 #include <sstream>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 extern char** environ;
@@ -85,75 +88,96 @@ std::string readText(const std::filesystem::path& path) {
 
 namespace {
 
-// Reads both pipes until the child closes them, so neither can fill up and stall it.
-void drain(int outFd, int errFd, ProcessResult& result) {
-    pollfd fds[2] = {{outFd, POLLIN, 0}, {errFd, POLLIN, 0}};
-    std::string* targets[2] = {&result.out, &result.err};
-    int open = 2;
-    while (open > 0) {
-        if (::poll(fds, 2, -1) < 0) break;
-        for (int i = 0; i < 2; ++i) {
-            if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP))) continue;
-            char buffer[4096];
-            const ssize_t n = ::read(fds[i].fd, buffer, sizeof buffer);
-            if (n > 0) {
-                targets[i]->append(buffer, std::size_t(n));
-            } else {
-                ::close(fds[i].fd);
-                fds[i].fd = -1;
-                --open;
-            }
-        }
-    }
-}
-
-}  // namespace
-
-ProcessResult runRaytrace(const std::vector<std::string>& arguments,
-                          const std::map<std::string, std::string>& environment) {
-    std::vector<std::string> argv{RT_RAYTRACE_EXE};
-    argv.insert(argv.end(), arguments.begin(), arguments.end());
+std::vector<std::string> environmentStrings(const Environment& environment,
+                                            const std::vector<std::string>& unset) {
     std::map<std::string, std::string> variables;
     for (char** e = environ; *e; ++e) {
         const std::string entry = *e;
         const auto equals = entry.find('=');
-        variables[entry.substr(0, equals)] = equals == std::string::npos ? "" : entry.substr(equals + 1);
+        variables[entry.substr(0, equals)] =
+            equals == std::string::npos ? "" : entry.substr(equals + 1);
     }
     for (const auto& [name, value] : environment) variables[name] = value;
-    std::vector<std::string> envStrings;
-    for (const auto& [name, value] : variables) envStrings.push_back(name + "=" + value);
+    for (const std::string& name : unset) variables.erase(name);
+    std::vector<std::string> strings;
+    for (const auto& [name, value] : variables) strings.push_back(name + "=" + value);
+    return strings;
+}
 
-    std::vector<char*> argvPointers, envPointers;
-    for (std::string& a : argv) argvPointers.push_back(a.data());
-    for (std::string& e : envStrings) envPointers.push_back(e.data());
-    argvPointers.push_back(nullptr);
-    envPointers.push_back(nullptr);
+std::vector<char*> pointers(std::vector<std::string>& strings) {
+    std::vector<char*> result;
+    for (std::string& s : strings) result.push_back(s.data());
+    result.push_back(nullptr);
+    return result;
+}
 
-    int outPipe[2], errPipe[2];
-    if (::pipe(outPipe) != 0 || ::pipe(errPipe) != 0) throw std::runtime_error("pipe failed");
+}  // namespace
+
+Process::Process(std::vector<std::string> argv, const Environment& environment,
+                 const std::vector<std::string>& unset) {
+    std::vector<std::string> envStrings = environmentStrings(environment, unset);
+    const std::vector<char*> argvPointers = pointers(argv);
+    const std::vector<char*> envPointers = pointers(envStrings);
+    const std::string out = (output_ / "out").string(), err = (output_ / "err").string();
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, outPipe[1], 1);
-    posix_spawn_file_actions_adddup2(&actions, errPipe[1], 2);
-    posix_spawn_file_actions_addclose(&actions, outPipe[0]);
-    posix_spawn_file_actions_addclose(&actions, errPipe[0]);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, argvPointers[0], &actions, nullptr, argvPointers.data(),
-                                    envPointers.data());
+    const int spawned = posix_spawnp(&pid, argvPointers[0], &actions, nullptr, argvPointers.data(),
+                                     envPointers.data());
     posix_spawn_file_actions_destroy(&actions);
-    ::close(outPipe[1]);
-    ::close(errPipe[1]);
-    ProcessResult result;
-    if (spawned != 0) {
-        ::close(outPipe[0]);
-        ::close(errPipe[0]);
-        throw std::runtime_error("cannot start " + argv[0]);
-    }
-    drain(outPipe[0], errPipe[0], result);
+    if (spawned != 0) throw std::runtime_error("cannot start " + argv[0]);
+    pid_ = pid;
+}
+
+Process::~Process() {
+    if (!running()) return;
+    ::kill(pid_, SIGKILL);
+    wait();
+}
+
+bool Process::running() {
+    if (exitCode_) return false;
     int status = 0;
-    ::waitpid(pid, &status, 0);
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    return result;
+    if (::waitpid(pid_, &status, WNOHANG) != pid_) return true;
+    exitCode_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return false;
+}
+
+ProcessResult Process::wait() {
+    if (!exitCode_) {
+        int status = 0;
+        ::waitpid(pid_, &status, 0);
+        exitCode_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    return {*exitCode_, out(), err()};
+}
+
+std::string Process::out() const { return readText(output_ / "out"); }
+std::string Process::err() const { return readText(output_ / "err"); }
+
+std::vector<std::string> raytraceCommand(const std::vector<std::string>& arguments) {
+    std::vector<std::string> argv{RT_RAYTRACE_EXE};
+    argv.insert(argv.end(), arguments.begin(), arguments.end());
+    return argv;
+}
+
+ProcessResult runRaytrace(const std::vector<std::string>& arguments,
+                          const Environment& environment, const std::vector<std::string>& unset) {
+    return Process(raytraceCommand(arguments), environment, unset).wait();
+}
+
+bool waitUntil(const std::function<bool()>& condition, double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(seconds));
+    while (!condition()) {
+        if (std::chrono::steady_clock::now() > deadline) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return true;
 }
 
 std::filesystem::path sourceDirectory() { return RT_SOURCE_DIR; }

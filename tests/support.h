@@ -1,5 +1,5 @@
 // Helpers shared by the tests: one backend of each kind per test process, image comparison,
-// temporary folders and running the raytrace program itself.
+// temporary folders, and running programs (raytrace itself) beside the test.
 #pragma once
 
 #include "backend.h"
@@ -7,7 +7,9 @@
 #include "scene/scene.h"
 
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,9 +52,41 @@ struct ProcessResult {
     int exitCode = -1;  // 128 + signal when a signal ended it
     std::string out, err;
 };
-// Runs build/.../raytrace with these arguments; `environment` adds to or overrides ours.
+
+using Environment = std::map<std::string, std::string>;
+
+// A program running beside the test. Its output goes to files, so it can run as long as it
+// likes while the test does other things; the destructor kills it if it still runs.
+// `environment` adds to or overrides ours; `unset` names variables it does not get.
+class Process {
+public:
+    Process(std::vector<std::string> argv, const Environment& environment = {},
+            const std::vector<std::string>& unset = {});
+    ~Process();
+    Process(const Process&) = delete;
+    Process& operator=(const Process&) = delete;
+
+    int pid() const { return pid_; }
+    bool running();
+    ProcessResult wait();  // until it exits: its exit code and everything it printed
+    std::string out() const;  // what it has printed so far
+    std::string err() const;
+
+private:
+    TemporaryDirectory output_;
+    int pid_ = -1;
+    std::optional<int> exitCode_;
+};
+
+// Runs build/.../raytrace with these arguments and waits for it.
 ProcessResult runRaytrace(const std::vector<std::string>& arguments,
-                          const std::map<std::string, std::string>& environment = {});
+                          const Environment& environment = {},
+                          const std::vector<std::string>& unset = {});
+std::vector<std::string> raytraceCommand(const std::vector<std::string>& arguments);
+
+// Checks `condition` every 50 ms until it holds or `seconds` have passed (they are many: the
+// machine may be loaded, and a condition that holds returns at once). True if it held.
+bool waitUntil(const std::function<bool()>& condition, double seconds = 120);
 
 std::filesystem::path sourceDirectory();
 
