@@ -1,9 +1,12 @@
-// host/preview/keys.cpp: what each key does, and the list that F1 prints.
+// host/preview/keys.cpp: what each key does, and the list that F1 and the README show.
 #include "preview/keys.h"
+
+#include "support.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <sstream>
 
 namespace rt {
 namespace {
@@ -24,6 +27,13 @@ TEST(Keys, TheListNamesEveryActionOnce) {
     for (const Action action : {Action::cycleMethod, Action::switchBackend, Action::moreSamples,
                                 Action::fewerSamples, Action::save, Action::help, Action::quit})
         EXPECT_EQ(std::ranges::count(keyBindings(), action, &KeyBinding::action), 1);
+}
+
+TEST(Keys, TheReadmeShowsTheListAsTheProgramPrintsIt) {
+    const std::string readme = test::readText(test::sourceDirectory() / "README.md");
+    std::istringstream lines(keyList());
+    for (std::string line; std::getline(lines, line);)
+        EXPECT_NE(readme.find(line + "\n"), std::string::npos) << "README.md lacks: " << line;
 }
 
 }  // namespace
