@@ -36,6 +36,9 @@ TEST(PreviewOptions, FramesNeedThePreviewAndStatsAreForHeadlessRuns) {
 
 #if RT_HAS_PREVIEW
 
+// The headless render, as `raytrace SCENE OUTPUT` writes it.
+Image render(const Scene& scene) { return test::render(test::gpu(), scene); }
+
 // A 24-bit X server, a scene file, and the preview running on them.
 class Preview : public testing::Test {
 protected:
@@ -57,6 +60,15 @@ protected:
         if (!found || !window)
             throw std::runtime_error("the preview showed no window; it printed: " + preview->err());
         return *window;
+    }
+
+    // Writes the scene, starts the preview on it, and waits until the window shows its render.
+    test::XWindow showing(const Scene& scene, const std::vector<std::string>& options = {}) {
+        writeScene(scene);
+        const test::XWindow window = start(options);
+        if (const testing::AssertionResult shown = shows(window, render(scene)); !shown)
+            throw std::runtime_error(shown.message());
+        return window;
     }
 
     // Waits until the window holds exactly `expected`, which may take the time of a render.
@@ -107,14 +119,9 @@ protected:
     std::unique_ptr<test::Process> preview;
 };
 
-Image render(const Scene& scene) { return test::render(test::gpu(), scene); }
-
 TEST_F(Preview, TheWindowHoldsTheHeadlessRenderByteForByte) {
-    const Scene scene = randomScene({.seed = 11, .spheres = 24, .width = 400, .height = 300});
-    writeScene(scene);
-    const test::XWindow window = start();
-    const Image expected = render(scene);
-    EXPECT_TRUE(shows(window, expected));
+    const test::XWindow window =
+        showing(randomScene({.seed = 11, .spheres = 24, .width = 400, .height = 300}));
     EXPECT_TRUE(titleHas(window, "scene.txt | seed | gpu | 1 spp | "));
     EXPECT_TRUE(titleHas(window, " ms"));
     // The README's screenshot: RT_SCREENSHOT_DIR=docs ctest -R TheWindowHolds
@@ -126,9 +133,7 @@ TEST_F(Preview, TheWindowHoldsTheHeadlessRenderByteForByte) {
 
 TEST_F(Preview, FollowsTheSceneFileAndKeepsTheLastGoodImageOnAnError) {
     const Scene first = randomScene({.seed = 1, .spheres = 8, .width = 320, .height = 240});
-    writeScene(first);
-    const test::XWindow window = start();
-    ASSERT_TRUE(shows(window, render(first)));
+    const test::XWindow window = showing(first);
 
     // Written in place, the way `echo ... > scene.txt` does: a broken file.
     test::writeText(scenePath,
@@ -174,10 +179,8 @@ Image between(const Image& image, int width, int height) {
 
 TEST_F(Preview, ResizedShrunkAndHiddenItScalesWithAspectKeptAndValidationStaysSilent) {
     const Scene scene = randomScene({.seed = 4, .spheres = 16, .width = 320, .height = 240});
-    writeScene(scene);
-    const test::XWindow window = start();
+    const test::XWindow window = showing(scene);
     const Image image = render(scene);
-    ASSERT_TRUE(shows(window, image));
     window.resize(640, 480);
     EXPECT_TRUE(shows(window, scaled(image, 2)));
     window.resize(640, 240);
@@ -201,11 +204,9 @@ TEST_F(Preview, ResizedShrunkAndHiddenItScalesWithAspectKeptAndValidationStaysSi
 
 TEST_F(Preview, KeysSwitchTheBackendSaveTheImageAndQuit) {
     const Scene scene = randomScene({.seed = 5, .spheres = 12, .width = 200, .height = 150});
-    writeScene(scene);
     const auto saveAs = directory / "shot.tga";
-    const test::XWindow window = start({saveAs.string()});
+    const test::XWindow window = showing(scene, {saveAs.string()});
     const Image image = render(scene);
-    ASSERT_TRUE(shows(window, image));
 
     window.key("b");
     EXPECT_TRUE(titleHas(window, "| cpu |"));
@@ -242,10 +243,8 @@ double cpuSeconds(int pid) {
 }
 
 TEST_F(Preview, WaitsForEventsWithoutUsingTheCpu) {
-    const Scene scene = randomScene({.seed = 6, .spheres = 8, .width = 160, .height = 120});
-    writeScene(scene);
-    const test::XWindow window = start();
-    ASSERT_TRUE(shows(window, render(scene)));
+    const test::XWindow window =
+        showing(randomScene({.seed = 6, .spheres = 8, .width = 160, .height = 120}));
     const double before = cpuSeconds(preview->pid());
     std::this_thread::sleep_for(std::chrono::seconds(2));
     // A loop that polled instead of waiting would use most of the 2 s; measured idle: 0.00 s.

@@ -3,6 +3,7 @@
 #include "errors.h"
 #include "preview/letterbox.h"
 #include "vulkan/gpu_backend.h"
+#include "vulkan/image_barrier.h"
 #include "vulkan/shown_image.h"
 #include "vulkan/swapchain.h"
 
@@ -15,20 +16,6 @@ namespace {
 using Stage = vk::PipelineStageFlagBits;
 using Access = vk::AccessFlagBits;
 using Layout = vk::ImageLayout;
-
-void transition(const vk::raii::CommandBuffer& commands, vk::Image image, Layout from, Layout to,
-                vk::AccessFlags fromAccess, vk::AccessFlags toAccess,
-                vk::PipelineStageFlags toStage) {
-    commands.pipelineBarrier(Stage::eTransfer, toStage, {}, {}, {},
-                             vk::ImageMemoryBarrier{.srcAccessMask = fromAccess,
-                                                    .dstAccessMask = toAccess,
-                                                    .oldLayout = from,
-                                                    .newLayout = to,
-                                                    .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                                    .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                                    .image = image,
-                                                    .subresourceRange = colourRange});
-}
 
 // One frame in flight: each present() waits for its commands before it returns, which keeps
 // the synchronisation to the acquire and present semaphores and one fence.
@@ -138,14 +125,16 @@ private:
         shown_->recordUpload(commands_);
         // The acquire semaphore is waited for at the transfer stage, which this barrier's
         // source stage chains to.
-        transition(commands_, target, Layout::eUndefined, Layout::eTransferDstOptimal, {},
-                   Access::eTransferWrite, Stage::eTransfer);
+        transition(commands_, target,
+                   {.from = Layout::eUndefined, .to = Layout::eTransferDstOptimal,
+                    .fromAccess = {}, .toAccess = Access::eTransferWrite});
         if (bars) {
             commands_.clearColorImage(target, Layout::eTransferDstOptimal,
                                       vk::ClearColorValue{std::array{0.0f, 0.0f, 0.0f, 1.0f}},
                                       colourRange);
-            transition(commands_, target, Layout::eTransferDstOptimal, Layout::eTransferDstOptimal,
-                       Access::eTransferWrite, Access::eTransferWrite, Stage::eTransfer);
+            transition(commands_, target,
+                       {.from = Layout::eTransferDstOptimal, .to = Layout::eTransferDstOptimal,
+                        .fromAccess = Access::eTransferWrite, .toAccess = Access::eTransferWrite});
         }
         // Row 0 of the image is the bottom of the picture; row 0 of the window is its top.
         const vk::ImageSubresourceLayers layer{.aspectMask = vk::ImageAspectFlagBits::eColor,
@@ -161,8 +150,10 @@ private:
         };
         commands_.blitImage(shown_->handle(), Layout::eTransferSrcOptimal, target,
                             Layout::eTransferDstOptimal, blit, vk::Filter::eNearest);
-        transition(commands_, target, Layout::eTransferDstOptimal, Layout::ePresentSrcKHR,
-                   Access::eTransferWrite, {}, Stage::eBottomOfPipe);
+        transition(commands_, target,
+                   {.from = Layout::eTransferDstOptimal, .to = Layout::ePresentSrcKHR,
+                    .fromAccess = Access::eTransferWrite, .toAccess = {},
+                    .toStage = Stage::eBottomOfPipe});
         commands_.end();
     }
 

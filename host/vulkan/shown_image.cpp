@@ -1,6 +1,7 @@
 #include "vulkan/shown_image.h"
 
 #include "errors.h"
+#include "vulkan/image_barrier.h"
 
 #include <vector>
 
@@ -87,32 +88,20 @@ void ShownImage::write(const Image& image) {
 
 void ShownImage::recordUpload(const vk::raii::CommandBuffer& commands) {
     if (!pending_) return;
-    using Stage = vk::PipelineStageFlagBits;
     using Access = vk::AccessFlagBits;
+    using Layout = vk::ImageLayout;
     // Earlier frames' blits read the old contents: they finish before the copy writes.
-    const vk::ImageMemoryBarrier toCopy{.srcAccessMask = {},
-                                        .dstAccessMask = Access::eTransferWrite,
-                                        .oldLayout = vk::ImageLayout::eUndefined,
-                                        .newLayout = vk::ImageLayout::eTransferDstOptimal,
-                                        .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                        .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                        .image = *image_,
-                                        .subresourceRange = colourRange};
-    commands.pipelineBarrier(Stage::eTransfer, Stage::eTransfer, {}, {}, {}, toCopy);
+    transition(commands, *image_,
+               {.from = Layout::eUndefined, .to = Layout::eTransferDstOptimal,
+                .fromAccess = {}, .toAccess = Access::eTransferWrite});
     commands.copyBufferToImage(
-        staging_.handle(), *image_, vk::ImageLayout::eTransferDstOptimal,
+        staging_.handle(), *image_, Layout::eTransferDstOptimal,
         vk::BufferImageCopy{
             .imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor, .layerCount = 1},
             .imageExtent = {std::uint32_t(width_), std::uint32_t(height_), 1}});
-    const vk::ImageMemoryBarrier toBlit{.srcAccessMask = Access::eTransferWrite,
-                                        .dstAccessMask = Access::eTransferRead,
-                                        .oldLayout = vk::ImageLayout::eTransferDstOptimal,
-                                        .newLayout = vk::ImageLayout::eTransferSrcOptimal,
-                                        .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                        .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                        .image = *image_,
-                                        .subresourceRange = colourRange};
-    commands.pipelineBarrier(Stage::eTransfer, Stage::eTransfer, {}, {}, {}, toBlit);
+    transition(commands, *image_,
+               {.from = Layout::eTransferDstOptimal, .to = Layout::eTransferSrcOptimal,
+                .fromAccess = Access::eTransferWrite, .toAccess = Access::eTransferRead});
     pending_ = false;
 }
 

@@ -10,9 +10,6 @@
 
 namespace rt::vulkan {
 
-inline constexpr vk::ImageSubresourceRange colourRange{
-    .aspectMask = vk::ImageAspectFlagBits::eColor, .levelCount = 1, .layerCount = 1};
-
 class ShownImage {
 public:
     ShownImage(const Context& context, int width, int height);  // RuntimeError if too large
