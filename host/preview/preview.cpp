@@ -120,7 +120,7 @@ void runPreview(const PreviewOptions& options) {
 
         if (pending.render || options.frames) {
             state.rendering();
-            window.setTitle(state.title());
+            window.setTitle(title = state.title());
             RenderReport report;
             const Timer timer;
             Image image =
