@@ -57,12 +57,16 @@ function(rt_add_kernel name source)
   set(RT_KERNEL_HEADERS ${RT_KERNEL_HEADERS} ${header} PARENT_SCOPE)
 endfunction()
 
-rt_add_kernel(traceSeedSpv trace.comp)
+rt_add_kernel(traceSeedSpv trace.comp RT_METHOD_SEED)
+rt_add_kernel(traceRobustSpv trace.comp RT_METHOD_REFERENCE)
+rt_add_kernel(traceDoubleSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64)
+rt_add_kernel(traceDoubleListSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_PIXEL_LIST)
 
 # ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------
 add_library(raytracer STATIC
   host/backend.cpp
   host/method.cpp
+  host/method_report.cpp
   host/scene/parse.cpp
   host/scene/prepare.cpp
   host/scene/random_scene.cpp
@@ -71,6 +75,7 @@ add_library(raytracer STATIC
   host/image/temporary_files.cpp
   host/image/tga.cpp
   host/image/png.cpp
+  host/image/compare.cpp
   host/image/read_image.cpp
   host/image/write_image.cpp
   host/cpu/seed.cpp
@@ -113,6 +118,9 @@ if(RT_PREVIEW)
 else()
   target_sources(raytrace PRIVATE host/preview/preview_unavailable.cpp)
 endif()
+
+add_executable(raytrace-accuracy bench/raytrace_accuracy.cpp)
+target_link_libraries(raytrace-accuracy PRIVATE raytracer CLI11::CLI11)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

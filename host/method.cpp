@@ -11,6 +11,11 @@ namespace {
 constexpr std::array methods{
     MethodInfo{Method::seed, "seed",
                "the tutorial as written: float, t > 0.1, 10 bounces, rays from z = -1000"},
+    MethodInfo{Method::robust, "robust",
+               "the reference semantics in float: no clipping, no epsilon, bounces until settled"},
+    MethodInfo{Method::float64, "double", "the reference semantics in double: the reference"},
+    MethodInfo{Method::automatic, "auto",
+               "robust float, and double for the pixels where float may be off by a step"},
 };
 
 }  // namespace

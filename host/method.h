@@ -9,7 +9,12 @@
 
 namespace rt {
 
-enum class Method { seed };
+enum class Method {
+    seed,     // the tutorial as written
+    robust,   // the reference semantics in float
+    float64,  // the reference semantics in double: the reference itself ("double")
+    automatic // "auto": float where float is enough, double for the pixels that need it
+};
 
 struct MethodInfo {
     Method method;

@@ -12,10 +12,13 @@
 #include <cstdint>
 namespace rt::gpu {
 using vec3 = glm::vec3;
+using dvec3 = glm::dvec3;
 using uint = std::uint32_t;
 #define RT_STRUCT(Name) struct alignas(16) Name
+#define RT_STRUCT64(Name) struct alignas(32) Name
 #else
 #define RT_STRUCT(Name) struct Name
+#define RT_STRUCT64(Name) struct Name
 #endif
 
 // Workgroup of 8 x 8 invocations: one pixel each. 64 fills two 32-wide warps or one
@@ -27,6 +30,22 @@ using uint = std::uint32_t;
 #define RT_BINDING_MATERIALS 1
 #define RT_BINDING_LIGHTS 2
 #define RT_BINDING_PIXELS 3
+#define RT_BINDING_PIXEL_LIST 4  // kernels built with RT_PIXEL_LIST: which pixels to trace
+#define RT_NO_PIXEL 0xFFFFFFFFu  // a pixel list entry that stands for nothing: x | y << 16
+
+// Flags a kernel may leave in the alpha byte of a pixel (opaque pixels have none).
+#define RT_FLAG_UNCERTAIN 1u  // float may be wrong here by more than a step: trace in double
+#define RT_FLAG_BOUNCE_CAP 2u // the reflection series was cut at maxBounces, not settled
+
+// The reference methods follow reflections until the 8-bit result is settled, up to this many
+// bounces; lavapipe ends any loop after 65535 iterations, well beyond it.
+#define RT_MAX_BOUNCES 10000u
+
+// How many times its first-order rounding-error bound a float decision must clear to count as
+// certain (shaders/reference.glsl); below that the pixel is flagged RT_FLAG_UNCERTAIN. Measured
+// on scenes/ and scenes/stress/ (docs/accuracy.md): `auto` has no bad pixel for margins down to
+// 0.1 and first fails at 0.01; 1, the bound itself, keeps a factor of 10.
+#define RT_ERROR_MARGIN 1
 
 RT_STRUCT(GpuSphere) {
     vec3 center;
@@ -49,8 +68,37 @@ RT_STRUCT(GpuLight) {
     float pad1;
 };
 
+// The reference methods in double precision (built with RT_FLOAT64): the same fields.
+#if defined(__cplusplus) || defined(RT_FLOAT64)
+RT_STRUCT64(GpuSphereF64) {
+    dvec3 center;
+    double radius;
+    uint materialId;
+    uint pad0;
+    uint pad1;
+    uint pad2;
+    uint pad3;
+    uint pad4;
+    uint pad5;
+    uint pad6;
+};
+
+RT_STRUCT64(GpuMaterialF64) {
+    dvec3 diffuse;
+    double reflection;
+};
+
+RT_STRUCT64(GpuLightF64) {
+    dvec3 position;
+    double pad0;
+    dvec3 intensity;
+    double pad1;
+};
+#endif
+
 // Push constants: what changes between dispatches of one pipeline. The image is rendered
-// in tiles: the invocation at (i, j) of a dispatch draws pixel tileOrigin + (i, j).
+// in tiles: the invocation at (i, j) of a dispatch draws pixel tileOrigin + (i, j). A kernel
+// built with RT_PIXEL_LIST instead draws pixel pixelList[i] for i < tileWidth.
 RT_STRUCT(PushConstants) {
     uint imageWidth;
     uint imageHeight;
@@ -60,6 +108,10 @@ RT_STRUCT(PushConstants) {
     uint tileHeight;
     uint sphereCount;
     uint lightCount;
+    // Reference methods: what all further bounces can add to each channel, per unit of the
+    // reflection coefficient left (sum of light * brightest diffuse / (1 - max reflection)).
+    vec3 remainingBound;
+    uint maxBounces;
 };
 
 #ifdef __cplusplus
@@ -67,9 +119,16 @@ static_assert(sizeof(GpuSphere) == 32 && offsetof(GpuSphere, radius) == 12 &&
               offsetof(GpuSphere, materialId) == 16);
 static_assert(sizeof(GpuMaterial) == 16 && offsetof(GpuMaterial, reflection) == 12);
 static_assert(sizeof(GpuLight) == 32 && offsetof(GpuLight, intensity) == 16);
-static_assert(sizeof(PushConstants) == 32 && offsetof(PushConstants, sphereCount) == 24);
+static_assert(sizeof(GpuSphereF64) == 64 && offsetof(GpuSphereF64, radius) == 24 &&
+              offsetof(GpuSphereF64, materialId) == 32);
+static_assert(sizeof(GpuMaterialF64) == 32 && offsetof(GpuMaterialF64, reflection) == 24);
+static_assert(sizeof(GpuLightF64) == 64 && offsetof(GpuLightF64, intensity) == 32);
+static_assert(sizeof(PushConstants) == 48 && offsetof(PushConstants, sphereCount) == 24 &&
+              offsetof(PushConstants, remainingBound) == 32 &&
+              offsetof(PushConstants, maxBounces) == 44);
 }  // namespace rt::gpu
 #endif
 
 #undef RT_STRUCT
+#undef RT_STRUCT64
 #endif

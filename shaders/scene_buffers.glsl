@@ -1,11 +1,15 @@
-// The scene as the host prepared it (host/scene/prepare.h), bound as storage buffers.
+// The scene as the host prepared it (host/scene/prepare.h), bound as storage buffers, in the
+// kernel's precision (shaders/real.glsl).
 #ifndef RT_SCENE_BUFFERS_GLSL
 #define RT_SCENE_BUFFERS_GLSL
 
-layout(std430, binding = RT_BINDING_SPHERES) readonly buffer Spheres { GpuSphere spheres[]; };
-layout(std430, binding = RT_BINDING_MATERIALS) readonly buffer Materials { GpuMaterial materials[]; };
-layout(std430, binding = RT_BINDING_LIGHTS) readonly buffer Lights { GpuLight lights[]; };
+layout(std430, binding = RT_BINDING_SPHERES) readonly buffer Spheres { SPHERE_T spheres[]; };
+layout(std430, binding = RT_BINDING_MATERIALS) readonly buffer Materials { MATERIAL_T materials[]; };
+layout(std430, binding = RT_BINDING_LIGHTS) readonly buffer Lights { LIGHT_T lights[]; };
 layout(std430, binding = RT_BINDING_PIXELS) writeonly buffer Pixels { uint pixels[]; };
+#ifdef RT_PIXEL_LIST
+layout(std430, binding = RT_BINDING_PIXEL_LIST) readonly buffer PixelList { uint pixelList[]; };
+#endif
 layout(push_constant) uniform Push { PushConstants push; };
 
 #endif

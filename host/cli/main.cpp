@@ -24,7 +24,7 @@ struct Options {
     std::string scene;
     std::string output;
     BackendOptions backend;
-    std::string method = "seed";
+    std::string method = "auto";
     bool listDevices = false;
     bool stats = false;
     std::string statsJson;

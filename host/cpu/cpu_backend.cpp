@@ -1,7 +1,9 @@
 #include "cpu/cpu_backend.h"
 
 #include "cpu/pixel.h"
+#include "cpu/reference.h"
 #include "cpu/seed.h"
+#include "method_report.h"
 #include "scene/prepare.h"
 #include "timer.h"
 
@@ -27,6 +29,8 @@ void renderRows(Image& image, unsigned threads, const TracePixel& tracePixel) {
     worker();
 }
 
+glm::vec2 pixelCentre(int x, int y) { return {float(x), float(y)}; }
+
 class CpuBackend final : public Backend {
 public:
     explicit CpuBackend(unsigned threads)
@@ -36,16 +40,21 @@ public:
                  RenderReport& report) override {
         const Timer timer;
         Image image(scene.width, scene.height);
+        PixelCounts counts;
         switch (settings.method) {
         case Method::seed: {
             const SceneBuffers buffers = prepareSeed(scene);
             renderRows(image, threads_, [&](int x, int y) {
-                return cpu::toRgb8(cpu::traceSeed(buffers, glm::vec2(float(x), float(y))));
+                return cpu::toRgb8(cpu::traceSeed(buffers, pixelCentre(x, y)));
             });
             break;
         }
+        case Method::robust: renderReference<float>(scene, image, counts); break;
+        case Method::float64: renderReference<double>(scene, image, counts); break;
+        case Method::automatic: renderAutomatic(scene, image, counts); break;
         }
         report.renderMs = timer.milliseconds();
+        describeCounts(settings.method, counts, image, report);
         return image;
     }
 
@@ -56,6 +65,39 @@ public:
     std::string driverName() const override { return "host/cpu (C++20, GLM)"; }
 
 private:
+    template <class Real>
+    void renderReference(const Scene& scene, Image& image, PixelCounts& counts) {
+        const SceneBuffersOf<Real> buffers = prepareReference<Real>(scene);
+        renderRows(image, threads_, [&](int x, int y) {
+            unsigned flags = 0;
+            const Rgb8 pixel = cpu::toRgb8(
+                cpu::Reference<Real>::traceReference(buffers, pixelCentre(x, y), flags));
+            counts.add(flags);
+            return pixel;
+        });
+    }
+
+    // Float first; the pixels it flags as uncertain again in double.
+    void renderAutomatic(const Scene& scene, Image& image, PixelCounts& counts) {
+        const SceneBuffers buffers = prepareReference<float>(scene);
+        const SceneBuffers64 buffers64 = prepareReference<double>(scene);
+        renderRows(image, threads_, [&](int x, int y) {
+            unsigned flags = 0;
+            const glm::vec2 position = pixelCentre(x, y);
+            const Rgb8 pixel =
+                cpu::toRgb8(cpu::Reference<float>::traceReference(buffers, position, flags));
+            if (!(flags & RT_FLAG_UNCERTAIN)) {
+                counts.add(flags);
+                return pixel;
+            }
+            unsigned flags64 = 0;
+            const Rgb8 exact =
+                cpu::toRgb8(cpu::Reference<double>::traceReference(buffers64, position, flags64));
+            counts.addRetraced(flags64);
+            return exact;
+        });
+    }
+
     unsigned threads_;
 };
 

@@ -9,12 +9,14 @@
 
 namespace rt::cpu {
 
-inline std::uint8_t toByte(float c) {
-    const float scaled = c * 255.0f;
-    return scaled > 0.0f ? std::uint8_t(std::min(scaled, 255.0f)) : std::uint8_t(0);
+template <class Real>
+std::uint8_t toByte(Real c) {
+    const Real scaled = c * Real(255);
+    return scaled > Real(0) ? std::uint8_t(std::min(scaled, Real(255))) : std::uint8_t(0);
 }
 
-inline Rgb8 toRgb8(glm::vec3 colour) {
+template <class Real>
+Rgb8 toRgb8(glm::vec<3, Real> colour) {
     return {toByte(colour.r), toByte(colour.g), toByte(colour.b)};
 }
 

@@ -1,5 +1,11 @@
 #include "scene/prepare.h"
 
+#include <glm/common.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace rt {
 
 SceneBuffers prepareSeed(const Scene& scene) {
@@ -16,5 +22,75 @@ SceneBuffers prepareSeed(const Scene& scene) {
             {.position = glm::vec3(l.position), .intensity = glm::vec3(l.intensity)});
     return buffers;
 }
+
+double startPlane(const Scene& scene) {
+    // Primary rays leave pixel centres and, with supersampling, points up to half a pixel
+    // beside them: the rectangle they cover.
+    const double x0 = -0.5, y0 = -0.5, x1 = scene.width - 0.5, y1 = scene.height - 0.5;
+    double front = std::numeric_limits<double>::infinity();
+    double scale = 1;
+    for (const Sphere& s : scene.spheres) {
+        const double dx = std::max({x0 - s.center.x, 0.0, s.center.x - x1});
+        const double dy = std::max({y0 - s.center.y, 0.0, s.center.y - y1});
+        const double offAxis = dx * dx + dy * dy;  // squared distance from the rectangle
+        if (offAxis >= s.radius * s.radius) continue;  // no primary ray meets this sphere
+        front = std::min(front, s.center.z - std::sqrt(s.radius * s.radius - offAxis));
+        scale = std::max(scale, std::abs(s.center.z) + s.radius);
+    }
+    if (!std::isfinite(front)) return 0;
+    // A margin, so that no sphere's front touches the plane where t = 0.
+    return front - 1e-6 * scale - 1;
+}
+
+namespace {
+
+// Largest possible contribution of all bounces after the current one, per unit coefficient:
+// each bounce adds at most sum(light) * brightest diffuse, and the coefficient shrinks by at
+// least the largest reflection each bounce. Rounded up, so that it stays a bound in float.
+glm::vec3 remainingBound(const Scene& scene) {
+    double maxReflection = 0;
+    glm::dvec3 maxDiffuse(0.0), light(0.0);
+    for (const Material& m : scene.materials) {
+        maxReflection = std::max(maxReflection, std::abs(m.reflection));
+        maxDiffuse = glm::max(maxDiffuse, glm::abs(m.diffuse));
+    }
+    for (const Light& l : scene.lights) light += glm::abs(l.intensity);
+    glm::vec3 bound;
+    for (int c = 0; c < 3; ++c) {
+        const double value = maxReflection >= 1 ? std::numeric_limits<double>::infinity()
+                                                : light[c] * maxDiffuse[c] / (1 - maxReflection);
+        bound[c] = std::nextafter(float(value), std::numeric_limits<float>::infinity());
+    }
+    return bound;
+}
+
+template <class V>
+V rebase(const glm::dvec3& p, double plane) {
+    return V(p.x, p.y, p.z - plane);
+}
+
+}  // namespace
+
+template <class Real>
+SceneBuffersOf<Real> prepareReference(const Scene& scene) {
+    using Vec = glm::vec<3, Real>;
+    SceneBuffersOf<Real> buffers{.width = scene.width, .height = scene.height};
+    buffers.startPlane = startPlane(scene);
+    buffers.remainingBound = remainingBound(scene);
+    buffers.maxBounces = RT_MAX_BOUNCES;
+    for (const Sphere& s : scene.spheres)
+        buffers.spheres.push_back({.center = rebase<Vec>(s.center, buffers.startPlane),
+                                   .radius = Real(s.radius),
+                                   .materialId = s.materialId});
+    for (const Material& m : scene.materials)
+        buffers.materials.push_back({.diffuse = Vec(m.diffuse), .reflection = Real(m.reflection)});
+    for (const Light& l : scene.lights)
+        buffers.lights.push_back({.position = rebase<Vec>(l.position, buffers.startPlane),
+                                  .intensity = Vec(l.intensity)});
+    return buffers;
+}
+
+template SceneBuffersOf<float> prepareReference<float>(const Scene&);
+template SceneBuffersOf<double> prepareReference<double>(const Scene&);
 
 }  // namespace rt

@@ -1,24 +1,59 @@
 // Converts the scene as written (double) into the std430 buffers a method traces. Both
-// backends consume the very same SceneBuffers, so they start from identical bits.
+// backends consume the very same buffers, so they start from identical bits.
 #pragma once
 
 #include "layout.h"
 #include "scene/scene.h"
 
+#include <type_traits>
 #include <vector>
 
 namespace rt {
 
-struct SceneBuffers {
+// The buffer structs of shaders/layout.h in float (Real = float) or double precision.
+template <class Real>
+struct GpuTypes {
+    using Sphere = gpu::GpuSphere;
+    using Material = gpu::GpuMaterial;
+    using Light = gpu::GpuLight;
+};
+template <>
+struct GpuTypes<double> {
+    using Sphere = gpu::GpuSphereF64;
+    using Material = gpu::GpuMaterialF64;
+    using Light = gpu::GpuLightF64;
+};
+
+template <class Real>
+struct SceneBuffersOf {
     int width = 0;
     int height = 0;
-    std::vector<gpu::GpuSphere> spheres;
-    std::vector<gpu::GpuMaterial> materials;
-    std::vector<gpu::GpuLight> lights;
+    std::vector<typename GpuTypes<Real>::Sphere> spheres;
+    std::vector<typename GpuTypes<Real>::Material> materials;
+    std::vector<typename GpuTypes<Real>::Light> lights;
+    // Reference methods only: where the frame puts z = 0 in the scene's coordinates, and what
+    // later bounces can add at most, per channel, per unit of reflection coefficient left
+    // (infinite when some material reflects everything).
+    double startPlane = 0;
+    glm::vec3 remainingBound{0.0f};
+    unsigned maxBounces = 0;
 };
+
+using SceneBuffers = SceneBuffersOf<float>;
+using SceneBuffers64 = SceneBuffersOf<double>;
 
 // The tutorial's data: every value rounded once from the double it was written as to the
 // float the tutorial stores, as its (float)atof() does.
 SceneBuffers prepareSeed(const Scene& scene);
+
+// The reference semantics' data in float or double. The scene is moved, in double, along z
+// so that the start plane, just in front of every sphere that a primary ray can meet, is at
+// z = 0: floats then hold small numbers however far the scene lies.
+template <class Real>
+SceneBuffersOf<Real> prepareReference(const Scene& scene);
+
+// The z of the start plane, in the scene's coordinates: in front of the part of every sphere
+// that lies within the image's rectangle (primary rays start there and go along +z).
+double startPlane(const Scene& scene);
 
 }  // namespace rt

@@ -1,7 +1,10 @@
 #include "vulkan/gpu_backend.h"
 
+#include "cpu/pixel.h"
+#include "cpu/reference.h"
 #include "errors.h"
 #include "layout.h"
+#include "method_report.h"
 #include "scene/prepare.h"
 #include "tiles.h"
 #include "timer.h"
@@ -31,56 +34,74 @@ Buffer uploadBuffer(const Context& context, const std::vector<T>& data) {
     return buffer;
 }
 
-// The scene's buffers on the device and the descriptor set that binds them.
+vk::raii::DescriptorPool createPool(const Context& context) {
+    const vk::DescriptorPoolSize size{.type = vk::DescriptorType::eStorageBuffer,
+                                      .descriptorCount = 5};
+    return vk::raii::DescriptorPool(
+        context.device, vk::DescriptorPoolCreateInfo{
+                            // vk::raii frees its set, which the pool must allow.
+                            .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                            .maxSets = 1,
+                            .poolSizeCount = 1,
+                            .pPoolSizes = &size,
+                        });
+}
+
+vk::raii::DescriptorSet allocateSet(const Context& context, const vk::raii::DescriptorPool& pool,
+                                    const TracePipeline& pipeline) {
+    return std::move(vk::raii::DescriptorSets(context.device,
+                                              vk::DescriptorSetAllocateInfo{
+                                                  .descriptorPool = *pool,
+                                                  .descriptorSetCount = 1,
+                                                  .pSetLayouts = &*pipeline.setLayout,
+                                              })
+                         .front());
+}
+
+// The scene's buffers on the device, the tile's pixels, the pixel list of list kernels, and
+// the descriptor set that binds them at shaders/layout.h's binding numbers.
 struct DeviceScene {
-    DeviceScene(const Context& context, const TracePipeline& pipeline, const SceneBuffers& scene,
-                vk::DeviceSize tileBytes)
+    template <class Real>
+    DeviceScene(const Context& context, const TracePipeline& pipeline,
+                const SceneBuffersOf<Real>& scene, vk::DeviceSize tilePixels)
         : spheres(uploadBuffer(context, scene.spheres)),
           materials(uploadBuffer(context, scene.materials)),
           lights(uploadBuffer(context, scene.lights)),
-          pixels(context, tileBytes, MemoryUse::readback),
+          pixels(context, tilePixels * 4, MemoryUse::readback),
+          pixelList(context, tilePixels * 4, MemoryUse::upload),
           pool(createPool(context)),
-          set(std::move(vk::raii::DescriptorSets(
-              context.device, vk::DescriptorSetAllocateInfo{.descriptorPool = *pool,
-                                                            .descriptorSetCount = 1,
-                                                            .pSetLayouts = &*pipeline.setLayout})
-                            .front())) {
+          set(allocateSet(context, pool, pipeline)) {
         const std::array buffers{std::pair{RT_BINDING_SPHERES, &spheres},
                                  std::pair{RT_BINDING_MATERIALS, &materials},
                                  std::pair{RT_BINDING_LIGHTS, &lights},
-                                 std::pair{RT_BINDING_PIXELS, &pixels}};
+                                 std::pair{RT_BINDING_PIXELS, &pixels},
+                                 std::pair{RT_BINDING_PIXEL_LIST, &pixelList}};
         std::array<vk::DescriptorBufferInfo, buffers.size()> infos;
         std::array<vk::WriteDescriptorSet, buffers.size()> writes;
         for (std::size_t i = 0; i < buffers.size(); ++i) {
             infos[i] = vk::DescriptorBufferInfo{
                 .buffer = buffers[i].second->handle(), .offset = 0, .range = VK_WHOLE_SIZE};
             writes[i] = vk::WriteDescriptorSet{.dstSet = *set,
-                         .dstBinding = std::uint32_t(buffers[i].first),
-                         .descriptorCount = 1,
-                         .descriptorType = vk::DescriptorType::eStorageBuffer,
-                         .pBufferInfo = &infos[i]};
+                                               .dstBinding = std::uint32_t(buffers[i].first),
+                                               .descriptorCount = 1,
+                                               .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                               .pBufferInfo = &infos[i]};
         }
         context.device.updateDescriptorSets(writes, {});
     }
 
-    static vk::raii::DescriptorPool createPool(const Context& context) {
-        const vk::DescriptorPoolSize size{.type = vk::DescriptorType::eStorageBuffer,
-                                          .descriptorCount = 4};
-        return vk::raii::DescriptorPool(
-            context.device,
-            vk::DescriptorPoolCreateInfo{
-                // vk::raii frees its set, which the pool must allow.
-                .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
-                .maxSets = 1,
-                .poolSizeCount = 1,
-                .pPoolSizes = &size,
-            });
-    }
-
-    Buffer spheres, materials, lights, pixels;
+    Buffer spheres, materials, lights, pixels, pixelList;
     vk::raii::DescriptorPool pool;
     vk::raii::DescriptorSet set;
 };
+
+Rgb8 rgbOf(std::uint32_t pixel) {
+    return {std::uint8_t(pixel), std::uint8_t(pixel >> 8), std::uint8_t(pixel >> 16)};
+}
+
+unsigned flagsOf(std::uint32_t pixel) { return pixel >> 24; }
+
+std::uint32_t packPosition(int x, int y) { return std::uint32_t(x) | (std::uint32_t(y) << 16); }
 
 class GpuBackend final : public Backend {
 public:
@@ -106,23 +127,23 @@ public:
 
     Image render(const Scene& scene, const RenderSettings& settings,
                  RenderReport& report) override {
-        const TracePipeline& pipeline = pipelineFor(settings.method, report);
-        const Timer renderTimer;
-        const SceneBuffers buffers = prepareSeed(scene);
-        const int tileWidth = std::min(scene.width, maxTileWidth);
-        const int tileHeight = std::min(scene.height, maxTilePixels / tileWidth);
-        DeviceScene deviceScene(context_, pipeline, buffers,
-                                vk::DeviceSize(tileWidth) * vk::DeviceSize(tileHeight) * 4);
+        const Timer timer;
         Image image(scene.width, scene.height);
-        double readback = 0;
-        for (const Tile& tile : planTiles(scene.width, scene.height, tileWidth, tileHeight)) {
-            dispatch(pipeline, deviceScene, buffers, tile);
-            const Timer readTimer;
-            copyTile(deviceScene.pixels, tile, image);
-            readback += readTimer.milliseconds();
+        PixelCounts counts;
+        report_ = &report;
+        switch (settings.method) {
+        case Method::seed: renderTiles(Kernel::seed, prepareSeed(scene), image, counts); break;
+        case Method::robust:
+            renderTiles(Kernel::robust, prepareReference<float>(scene), image, counts);
+            break;
+        case Method::float64:
+            requireFloat64();
+            renderTiles(Kernel::float64, prepareReference<double>(scene), image, counts);
+            break;
+        case Method::automatic: renderAutomatic(scene, image, counts); break;
         }
-        report.readbackMs = readback;
-        report.renderMs = renderTimer.milliseconds() - readback;
+        report.renderMs = timer.milliseconds() - report.pipelineMs - report.readbackMs;
+        describeCounts(settings.method, counts, image, report);
         context_.checkValidation();
         return image;
     }
@@ -132,19 +153,25 @@ public:
     std::string driverName() const override { return context_.info.driver; }
 
 private:
-    const TracePipeline& pipelineFor(Method method, RenderReport& report) {
-        auto found = pipelines_.find(method);
+    void requireFloat64() const {
+        if (!context_.info.float64)
+            throw InputError("--method double needs shaderFloat64, which " + context_.info.name +
+                             " does not have (--method auto or --backend cpu work without it)");
+    }
+
+    const TracePipeline& pipelineFor(Kernel kernel) {
+        auto found = pipelines_.find(kernel);
         if (found == pipelines_.end()) {
             const Timer timer;
-            found = pipelines_.try_emplace(method, context_, traceSpirv(method)).first;
-            report.pipelineMs = timer.milliseconds();
+            found = pipelines_.try_emplace(kernel, context_, kernelSpirv(kernel)).first;
+            report_->pipelineMs += timer.milliseconds();
         }
         return found->second;
     }
 
-    void dispatch(const TracePipeline& pipeline, const DeviceScene& deviceScene,
-                  const SceneBuffers& buffers, const Tile& tile) {
-        const gpu::PushConstants push{
+    template <class Real>
+    static gpu::PushConstants pushConstants(const SceneBuffersOf<Real>& buffers, const Tile& tile) {
+        return {
             .imageWidth = std::uint32_t(buffers.width),
             .imageHeight = std::uint32_t(buffers.height),
             .tileOriginX = std::uint32_t(tile.x),
@@ -153,7 +180,90 @@ private:
             .tileHeight = std::uint32_t(tile.height),
             .sphereCount = std::uint32_t(buffers.spheres.size()),
             .lightCount = std::uint32_t(buffers.lights.size()),
+            .remainingBound = buffers.remainingBound,
+            .maxBounces = buffers.maxBounces,
         };
+    }
+
+    // Traces the whole image tile by tile. Pixels the kernel flags as uncertain are counted,
+    // and listed when `uncertain` is given.
+    template <class Real>
+    void renderTiles(Kernel kernel, const SceneBuffersOf<Real>& buffers, Image& image,
+                     PixelCounts& counts, std::vector<std::uint32_t>* uncertain = nullptr) {
+        const TracePipeline& pipeline = pipelineFor(kernel);
+        const int tileWidth = std::min(image.width, maxTileWidth);
+        const int tileHeight = std::min(image.height, maxTilePixels / tileWidth);
+        DeviceScene deviceScene(context_, pipeline, buffers,
+                                vk::DeviceSize(tileWidth) * vk::DeviceSize(tileHeight));
+        for (const Tile& tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
+            dispatch(pipeline, deviceScene, pushConstants(buffers, tile));
+            const Timer readTimer;
+            const auto* pixels = static_cast<const std::uint32_t*>(deviceScene.pixels.read());
+            for (int y = 0; y < tile.height; ++y)
+                for (int x = 0; x < tile.width; ++x) {
+                    const std::uint32_t pixel = pixels[std::size_t(y) * std::size_t(tile.width) + x];
+                    image.at(tile.x + x, tile.y + y) = rgbOf(pixel);
+                    counts.add(flagsOf(pixel));
+                    if (uncertain && (flagsOf(pixel) & RT_FLAG_UNCERTAIN))
+                        uncertain->push_back(packPosition(tile.x + x, tile.y + y));
+                }
+            report_->readbackMs += readTimer.milliseconds();
+        }
+    }
+
+    // Traces the listed pixels again with a list kernel, in chunks of at most a tile.
+    template <class Real>
+    void renderList(Kernel kernel, const SceneBuffersOf<Real>& buffers,
+                    const std::vector<std::uint32_t>& list, Image& image, PixelCounts& counts) {
+        if (list.empty()) return;
+        const TracePipeline& pipeline = pipelineFor(kernel);
+        const std::size_t chunk = std::min<std::size_t>(list.size(), maxTilePixels);
+        const int width = int(std::min<std::size_t>(chunk, maxTileWidth));
+        const int height = int((chunk + std::size_t(width) - 1) / std::size_t(width));
+        DeviceScene deviceScene(context_, pipeline, buffers,
+                                vk::DeviceSize(width) * vk::DeviceSize(height));
+        std::vector<std::uint32_t> entries(std::size_t(width) * std::size_t(height));
+        for (std::size_t start = 0; start < list.size(); start += entries.size()) {
+            const std::size_t count = std::min(entries.size(), list.size() - start);
+            std::fill(std::copy_n(list.begin() + std::ptrdiff_t(start), count, entries.begin()),
+                      entries.end(), RT_NO_PIXEL);
+            deviceScene.pixelList.upload(std::span<const std::uint32_t>(entries));
+            dispatch(pipeline, deviceScene, pushConstants(buffers, Tile{0, 0, width, height}));
+            const Timer readTimer;
+            const auto* pixels = static_cast<const std::uint32_t*>(deviceScene.pixels.read());
+            for (std::size_t i = 0; i < count; ++i) {
+                image.at(int(entries[i] & 0xFFFF), int(entries[i] >> 16)) = rgbOf(pixels[i]);
+                counts.addRetraced(flagsOf(pixels[i]));
+            }
+            report_->readbackMs += readTimer.milliseconds();
+        }
+    }
+
+    // Float everywhere, then double for the pixels float flagged: on the device when it has
+    // shaderFloat64, else on the host with the CPU backend's double twin.
+    void renderAutomatic(const Scene& scene, Image& image, PixelCounts& counts) {
+        std::vector<std::uint32_t> uncertain;
+        PixelCounts floatCounts;
+        renderTiles(Kernel::robust, prepareReference<float>(scene), image, floatCounts, &uncertain);
+        counts.capped += floatCounts.capped;  // flagged pixels' caps come from their double trace
+        const SceneBuffers64 buffers64 = prepareReference<double>(scene);
+        if (context_.info.float64) {
+            renderList(Kernel::float64List, buffers64, uncertain, image, counts);
+            return;
+        }
+        report_->notes.push_back("auto: " + context_.info.name +
+                                 " has no shaderFloat64; the double pixels are traced on the CPU");
+        for (const std::uint32_t position : uncertain) {
+            const int x = int(position & 0xFFFF), y = int(position >> 16);
+            unsigned flags = 0;
+            image.at(x, y) = cpu::toRgb8(cpu::Reference<double>::traceReference(
+                buffers64, glm::vec2(float(x), float(y)), flags));
+            counts.addRetraced(flags);
+        }
+    }
+
+    void dispatch(const TracePipeline& pipeline, const DeviceScene& deviceScene,
+                  const gpu::PushConstants& push) {
         commandBuffer_.reset();
         commandBuffer_.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
         commandBuffer_.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline.pipeline);
@@ -162,8 +272,8 @@ private:
         commandBuffer_.pushConstants<gpu::PushConstants>(
             *pipeline.layout, vk::ShaderStageFlagBits::eCompute, 0, push);
         commandBuffer_.dispatch(
-            std::uint32_t((tile.width + RT_WORKGROUP_SIZE_X - 1) / RT_WORKGROUP_SIZE_X),
-            std::uint32_t((tile.height + RT_WORKGROUP_SIZE_Y - 1) / RT_WORKGROUP_SIZE_Y), 1);
+            (push.tileWidth + RT_WORKGROUP_SIZE_X - 1) / RT_WORKGROUP_SIZE_X,
+            (push.tileHeight + RT_WORKGROUP_SIZE_Y - 1) / RT_WORKGROUP_SIZE_Y, 1);
         // The one synchronisation the render needs: the kernel's writes, visible to the host.
         const vk::MemoryBarrier toHost{.srcAccessMask = vk::AccessFlagBits::eShaderWrite,
                                        .dstAccessMask = vk::AccessFlagBits::eHostRead};
@@ -178,23 +288,13 @@ private:
         context_.device.resetFences(*fence_);
     }
 
-    static void copyTile(Buffer& pixels, const Tile& tile, Image& image) {
-        const auto* rgba = static_cast<const std::uint32_t*>(pixels.read());
-        for (int y = 0; y < tile.height; ++y) {
-            const std::uint32_t* row = rgba + std::size_t(y) * std::size_t(tile.width);
-            Rgb8* out = &image.at(tile.x, tile.y + y);
-            for (int x = 0; x < tile.width; ++x)
-                out[x] = {std::uint8_t(row[x]), std::uint8_t(row[x] >> 8),
-                          std::uint8_t(row[x] >> 16)};
-        }
-    }
-
     std::shared_ptr<Context> sharedContext_;  // first: it outlives everything made from it
     Context& context_;
     vk::raii::CommandPool commandPool_;
     vk::raii::CommandBuffer commandBuffer_;
     vk::raii::Fence fence_;
-    std::map<Method, TracePipeline> pipelines_;
+    std::map<Kernel, TracePipeline> pipelines_;
+    RenderReport* report_ = nullptr;  // the render in progress
 };
 
 }  // namespace

@@ -9,9 +9,9 @@ namespace rt::vulkan {
 namespace {
 
 vk::raii::DescriptorSetLayout createSetLayout(const Context& context) {
-    std::array<vk::DescriptorSetLayoutBinding, 4> bindings;
     const std::array numbers{RT_BINDING_SPHERES, RT_BINDING_MATERIALS, RT_BINDING_LIGHTS,
-                             RT_BINDING_PIXELS};
+                             RT_BINDING_PIXELS, RT_BINDING_PIXEL_LIST};
+    std::array<vk::DescriptorSetLayoutBinding, numbers.size()> bindings;
     for (std::size_t i = 0; i < bindings.size(); ++i)
         bindings[i] = vk::DescriptorSetLayoutBinding{.binding = std::uint32_t(numbers[i]),
                        .descriptorType = vk::DescriptorType::eStorageBuffer,

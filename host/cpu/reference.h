@@ -1,0 +1,228 @@
+// The reference semantics on the CPU: the twin of shaders/reference.glsl, function for function
+// and name for name, for Real = float (`robust`) and Real = double (`double`, the reference).
+// Built with -ffp-contract=off, so each operation rounds as the shader's `precise` ones do,
+// the error bounds included: both backends flag the same pixels as uncertain.
+#pragma once
+
+#include "layout.h"
+#include "scene/prepare.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rt::cpu {
+
+template <class Real>
+struct Reference {
+    using Vec3 = glm::vec<3, Real>;
+    using Sphere = typename GpuTypes<Real>::Sphere;
+    using Material = typename GpuTypes<Real>::Material;
+    using Light = typename GpuTypes<Real>::Light;
+    using Buffers = SceneBuffersOf<Real>;
+
+    static constexpr Real errorMargin = RT_ERROR_MARGIN;
+    static constexpr Real roundoff = std::numeric_limits<Real>::epsilon() / 2;
+    static constexpr Real realMax = std::numeric_limits<Real>::max();
+
+    struct RayR {
+        Vec3 origin;
+        Vec3 dir;  // of unit length
+        Real originError;  // bounds of the rounding error so far: of the origin (absolute) and
+        Real dirError;     // of the direction
+    };
+
+    struct HitR {
+        int sphere = -1;  // -1: nothing
+        Real t = 0;
+        Real tError = 0;
+        bool inside = false;  // the ray left from inside this sphere: it meets only the far root
+    };
+
+    struct RootsR {
+        Real tNear, tFar, tError;
+        bool hit;      // the line meets the sphere (in this precision)
+        bool grazing;  // so close to the silhouette that hit or miss could go either way
+    };
+
+    static Real dotR(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+    static Vec3 normalizeR(Vec3 v) { return (Real(1) / std::sqrt(dotR(v, v))) * v; }
+
+    static Real sizeR(Vec3 v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z); }
+
+    static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots) {
+        const Real u = roundoff;
+        const Vec3 f = ray.origin - s.center;
+        const Real b = dotR(f, ray.dir);
+        const Vec3 l = f - b * ray.dir;
+        const Real offAxis = std::sqrt(dotR(l, l));
+        const Real fSize = sizeR(f);
+        const Real fError = ray.originError + u * (sizeR(ray.origin) + sizeR(s.center));
+        const Real offError = fError + std::abs(b) * ray.dirError + Real(2) * u * (fSize + offAxis);
+        roots.hit = offAxis <= s.radius;
+        roots.grazing = std::abs(offAxis - s.radius) <= errorMargin * (offError + u * s.radius);
+        if (!roots.hit) {
+            roots.tNear = -b;
+            roots.tFar = -b;
+            roots.tError = offError;
+            return roots.grazing;
+        }
+        const Real halfChord = std::sqrt((s.radius - offAxis) * (s.radius + offAxis));
+        const Real distance = std::sqrt(dotR(f, f));
+        const Real c = (distance - s.radius) * (distance + s.radius);
+        if (b < Real(0)) {
+            roots.tFar = halfChord - b;
+            roots.tNear = c / roots.tFar;
+        } else {
+            roots.tNear = -b - halfChord;
+            roots.tFar = c / roots.tNear;
+        }
+        const Real reach = std::max(std::abs(roots.tNear), std::abs(roots.tFar));
+        const Real displacement = fError + reach * ray.dirError + Real(2) * u * (fSize + reach);
+        roots.tError = displacement * s.radius / std::max(halfChord, u * s.radius);
+        return true;
+    }
+
+    static void closestHit(const Buffers& scene, const RayR& ray, int leaving, bool leavingInside,
+                           HitR& hit, bool& doubt) {
+        doubt = false;
+        hit = HitR{};
+        Real nearestOther = realMax;
+        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+            if (int(i) == leaving && !leavingInside) continue;
+            RootsR roots;
+            if (!sphereRoots(ray, scene.spheres[i], roots)) continue;
+            const Real margin = errorMargin * roots.tError;
+            const bool inside = int(i) == leaving || roots.tNear <= Real(0);
+            const Real t = inside ? roots.tFar : roots.tNear;
+            if (t + margin <= Real(0)) continue;
+            if (t <= margin || (int(i) != leaving && std::abs(roots.tNear) <= margin)) doubt = true;
+            if (roots.grazing) nearestOther = std::min(nearestOther, t - margin);
+            if (!roots.hit || t <= Real(0)) continue;
+            if (hit.sphere < 0 || t < hit.t) {
+                if (hit.sphere >= 0)
+                    nearestOther = std::min(nearestOther, hit.t - errorMargin * hit.tError);
+                hit = HitR{int(i), t, roots.tError, inside};
+            } else {
+                nearestOther = std::min(nearestOther, t - margin);
+            }
+        }
+        const Real reach = hit.sphere < 0 ? realMax : hit.t + errorMargin * hit.tError;
+        if (nearestOther < reach) doubt = true;
+    }
+
+    static bool occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
+                         Real distanceError, int leaving, bool& doubt) {
+        doubt = false;
+        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+            if (int(i) == leaving) continue;
+            RootsR roots;
+            if (!sphereRoots(shadowRay, scene.spheres[i], roots)) continue;
+            const Real margin = errorMargin * (roots.tError + distanceError);
+            const bool nearRoot = roots.tNear > Real(0) && roots.tNear < lightDistance;
+            const bool farRoot = roots.tFar > Real(0) && roots.tFar < lightDistance;
+            const bool close = roots.grazing || std::abs(roots.tNear) <= margin ||
+                               std::abs(roots.tFar) <= margin ||
+                               std::abs(roots.tNear - lightDistance) <= margin ||
+                               std::abs(roots.tFar - lightDistance) <= margin;
+            if (roots.hit && (nearRoot || farRoot)) {
+                doubt = close;
+                return true;
+            }
+            if (close && roots.tFar > -margin && roots.tNear < lightDistance + margin) doubt = true;
+        }
+        return false;
+    }
+
+    static Real maxChannel(Vec3 c) {
+        return std::max(std::max(std::abs(c.r), std::abs(c.g)), std::abs(c.b));
+    }
+
+    static Vec3 lightAt(const Buffers& scene, Vec3 point, Real pointError, Vec3 n, Real nError,
+                        int sphere, const Material& m, Real coef, Real& colourError,
+                        bool& uncertain) {
+        const Real u = roundoff;
+        Vec3 colour(Real(0));
+        for (const Light& light : scene.lights) {
+            const Vec3 toLight = light.position - point;
+            if (dotR(n, toLight) <= Real(0)) continue;
+            const Real lightDistance = std::sqrt(dotR(toLight, toLight));
+            const Vec3 lightDir = (Real(1) / lightDistance) * toLight;
+            const Real toLightError = pointError + u * (sizeR(light.position) + sizeR(point));
+            const Real dirError = toLightError / lightDistance + Real(2) * u;
+            const Real strongest = coef * maxChannel(light.intensity * m.diffuse);
+            const RayR shadowRay{point, lightDir, pointError, dirError};
+            bool doubt;
+            const bool shadowed = occluded(scene, shadowRay, lightDistance,
+                                           toLightError + u * lightDistance, sphere, doubt);
+            if (doubt && strongest * Real(255) >= Real(1)) uncertain = true;
+            if (!shadowed) {
+                const Real lambert = dotR(lightDir, n) * coef;
+                colour += lambert * light.intensity * m.diffuse;
+                colourError += strongest * (dirError + nError + Real(4) * u);
+            }
+        }
+        return colour;
+    }
+
+    static unsigned byteOf(Real c) {
+        const Real scaled = c * Real(255);
+        return scaled > Real(0) ? unsigned(std::min(scaled, Real(255))) : 0u;
+    }
+
+    static bool settled(Vec3 colour, Vec3 remaining) {
+        for (int c = 0; c < 3; ++c) {
+            const Real upper = colour[c] + remaining[c];
+            if (byteOf(colour[c]) != byteOf(upper)) return false;
+        }
+        return true;
+    }
+
+    static Vec3 traceReference(const Buffers& scene, glm::vec2 position, unsigned& flags) {
+        const Real u = roundoff;
+        Vec3 colour(Real(0));
+        Real coef = Real(1);
+        RayR ray{Vec3(Real(position.x), Real(position.y), Real(0)), Vec3(Real(0), Real(0), Real(1)),
+                 Real(0), Real(0)};
+        int leaving = -1;
+        bool leavingInside = false;
+        bool uncertain = false;
+        Real colourError = Real(0);
+        unsigned bounce;
+        for (bounce = 0; bounce < scene.maxBounces; ++bounce) {
+            HitR hit;
+            bool doubt;
+            closestHit(scene, ray, leaving, leavingInside, hit, doubt);
+            if (doubt && coef * maxChannel(Vec3(scene.remainingBound)) * Real(255) >= Real(1))
+                uncertain = true;
+            if (hit.sphere < 0) break;
+
+            const Sphere& s = scene.spheres[std::size_t(hit.sphere)];
+            const Vec3 point = ray.origin + hit.t * ray.dir;
+            const Vec3 n = normalizeR(point - s.center);
+            const Real pointError = hit.tError + u * sizeR(point);
+            const Real nError =
+                (pointError + u * (sizeR(point) + sizeR(s.center))) / s.radius + Real(2) * u;
+            const Material& m = scene.materials[s.materialId];
+            colour += lightAt(scene, point, pointError, n, nError, hit.sphere, m, coef, colourError,
+                              uncertain);
+
+            coef *= m.reflection;
+            if (coef <= Real(0) || settled(colour, coef * Vec3(scene.remainingBound))) break;
+            const Real reflet = Real(2) * dotR(ray.dir, n);
+            const Real dirError = ray.dirError + Real(2) * nError + Real(6) * u;
+            ray = RayR{point, normalizeR(ray.dir - reflet * n), pointError, dirError};
+            leaving = hit.sphere;
+            leavingInside = hit.inside;
+        }
+        flags = bounce == scene.maxBounces ? RT_FLAG_BOUNCE_CAP : 0u;
+        if (uncertain || errorMargin * colourError * Real(255) >= Real(1)) flags |= RT_FLAG_UNCERTAIN;
+        return colour;
+    }
+};
+
+}  // namespace rt::cpu

@@ -1,0 +1,34 @@
+// What the reference methods tell about a render, counted the same way by both backends: the
+// pixels float flagged as uncertain, those traced again in double, those whose reflections
+// reached the bounce cap. --stats prints them as notes.
+#pragma once
+
+#include "backend.h"
+#include "layout.h"
+
+#include <atomic>
+#include <cstddef>
+
+namespace rt {
+
+struct PixelCounts {
+    std::atomic<std::size_t> uncertain{0};  // flagged by float
+    std::atomic<std::size_t> traced64{0};   // traced (again) in double
+    std::atomic<std::size_t> capped{0};     // reflections cut at the bounce cap
+
+    void add(unsigned flags) {
+        if (flags & RT_FLAG_UNCERTAIN) ++uncertain;
+        if (flags & RT_FLAG_BOUNCE_CAP) ++capped;
+    }
+    // A pixel float flagged, traced again in double: the double trace's cap flag counts.
+    void addRetraced(unsigned flags64) {
+        ++uncertain;
+        ++traced64;
+        if (flags64 & RT_FLAG_BOUNCE_CAP) ++capped;
+    }
+};
+
+void describeCounts(Method method, const PixelCounts& counts, const Image& image,
+                    RenderReport& report);
+
+}  // namespace rt

@@ -1,0 +1,243 @@
+// The reference semantics: the tutorial's shading model (point lights, Lambert, hard shadows,
+// perfect mirrors, min(c * 255, 255)) without its three artefacts. Primary rays start on a plane
+// in front of every sphere (z = 0 in the host's rebased frame) with no far limit; no epsilon,
+// the sphere a ray leaves is excluded exactly instead; reflections are followed until what is
+// left cannot change the 8-bit result. Written once for float (`robust`) and double (`double`,
+// the reference itself); the CPU twin is host/cpu/reference.h.
+//
+// Alongside, every ray carries a first-order bound of its rounding error (of its origin and of
+// its direction), and every root one of its own. Where a decision (hit or miss, which sphere is
+// nearest, shadow or light) could go the other way within ERROR_MARGIN times those bounds, or
+// the colour could be a step off, the pixel is flagged RT_FLAG_UNCERTAIN: method `auto`
+// traces it again in double.
+#ifndef RT_REFERENCE_GLSL
+#define RT_REFERENCE_GLSL
+
+#define ERROR_MARGIN REAL(RT_ERROR_MARGIN)
+
+struct RayR {
+    VEC3 origin;
+    VEC3 dir;  // of unit length
+    REAL originError;  // bounds of the rounding error so far: of the origin (absolute) and
+    REAL dirError;     // of the direction
+};
+
+struct HitR {
+    int sphere;  // -1: nothing
+    REAL t;
+    REAL tError;
+    bool inside;  // the ray left from inside this sphere: it meets only the far root
+};
+
+struct RootsR {
+    REAL tNear;
+    REAL tFar;
+    REAL tError;
+    bool hit;      // the line meets the sphere (in this precision)
+    bool grazing;  // so close to the silhouette that hit or miss could go either way
+};
+
+REAL dotR(VEC3 a, VEC3 b) {
+    precise REAL d = a.x * b.x + a.y * b.y + a.z * b.z;
+    return d;
+}
+
+VEC3 normalizeR(VEC3 v) {
+    precise VEC3 n = (REAL(1) / sqrt(dotR(v, v))) * v;
+    return n;
+}
+
+// |x| + |y| + |z| >= |v|: a cheap bound of a length, for error bounds.
+REAL sizeR(VEC3 v) {
+    precise REAL size = abs(v.x) + abs(v.y) + abs(v.z);
+    return size;
+}
+
+// Where the ray's line meets the sphere, as distances along the ray. The centre's offset from
+// the line, l = f - (f.d) d, gives r^2 - |l|^2 as (r - |l|)(r + |l|) with no cancellation
+// (Ray Tracing Gems, ch. 7); the root nearer zero comes from the other by Vieta's c / q.
+// False for a certain miss; for a grazing miss both roots are the point nearest the centre.
+// Error bounds, to first order: the line is displaced by the origin's error plus, at distance
+// s along it, s times the direction's; where it meets the surface at incidence angle theta,
+// the hit slides by that displacement / cos(theta), with cos(theta) = halfChord / r.
+bool sphereRoots(RayR ray, SPHERE_T s, out RootsR roots) {
+    const REAL u = REAL_ROUNDOFF;
+    precise VEC3 f = ray.origin - s.center;
+    precise REAL b = dotR(f, ray.dir);
+    precise VEC3 l = f - b * ray.dir;
+    precise REAL offAxis = sqrt(dotR(l, l));
+    precise REAL fSize = sizeR(f);
+    precise REAL fError = ray.originError + u * (sizeR(ray.origin) + sizeR(s.center));
+    precise REAL offError = fError + abs(b) * ray.dirError + REAL(2) * u * (fSize + offAxis);
+    roots.hit = offAxis <= s.radius;
+    roots.grazing = abs(offAxis - s.radius) <= ERROR_MARGIN * (offError + u * s.radius);
+    if (!roots.hit) {
+        roots.tNear = -b;
+        roots.tFar = -b;
+        roots.tError = offError;
+        return roots.grazing;
+    }
+    precise REAL halfChord = sqrt((s.radius - offAxis) * (s.radius + offAxis));
+    precise REAL distance = sqrt(dotR(f, f));
+    precise REAL c = (distance - s.radius) * (distance + s.radius);
+    if (b < REAL(0)) {
+        roots.tFar = halfChord - b;
+        roots.tNear = c / roots.tFar;
+    } else {
+        roots.tNear = -b - halfChord;
+        roots.tFar = c / roots.tNear;
+    }
+    precise REAL reach = max(abs(roots.tNear), abs(roots.tFar));
+    precise REAL displacement = fError + reach * ray.dirError + REAL(2) * u * (fSize + reach);
+    roots.tError = displacement * s.radius / max(halfChord, u * s.radius);
+    return true;
+}
+
+// The nearest sphere at t > 0. The sphere the ray leaves is not met again, unless the ray left
+// it from inside: then only its far root counts. Ties go to the lowest index. In doubt when
+// another candidate (a grazing one, a root near 0) could be nearer within the margins.
+// (Out parameters, not a return value: glslang 12 crashes tracing `precise` back through it.)
+void closestHit(RayR ray, int leaving, bool leavingInside, out HitR hit, out bool doubt) {
+    doubt = false;
+    hit = HitR(-1, REAL(0), REAL(0), false);
+    REAL nearestOther = REAL_MAX;  // the least t - margin of every other candidate
+    for (uint i = 0u; i < push.sphereCount; ++i) {
+        if (int(i) == leaving && !leavingInside) continue;
+        RootsR roots;
+        if (!sphereRoots(ray, spheres[i], roots)) continue;
+        precise REAL margin = ERROR_MARGIN * roots.tError;
+        const bool inside = int(i) == leaving || roots.tNear <= REAL(0);
+        const REAL t = inside ? roots.tFar : roots.tNear;
+        if (t + margin <= REAL(0)) continue;  // certainly behind the origin
+        // Near 0, a root may lie on either side of the origin.
+        if (t <= margin || (int(i) != leaving && abs(roots.tNear) <= margin)) doubt = true;
+        if (roots.grazing) nearestOther = min(nearestOther, t - margin);
+        if (!roots.hit || t <= REAL(0)) continue;
+        if (hit.sphere < 0 || t < hit.t) {
+            if (hit.sphere >= 0) nearestOther = min(nearestOther, hit.t - ERROR_MARGIN * hit.tError);
+            hit = HitR(int(i), t, roots.tError, inside);
+        } else {
+            nearestOther = min(nearestOther, t - margin);
+        }
+    }
+    precise REAL reach = hit.sphere < 0 ? REAL_MAX : hit.t + ERROR_MARGIN * hit.tError;
+    if (nearestOther < reach) doubt = true;
+}
+
+// Any surface between the point and the light. The sphere the point lies on is left through
+// its outside (the light is on the outer side of the normal), so it cannot be met again.
+// In doubt when a surface blocks only within the margins, or could block.
+bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leaving, out bool doubt) {
+    doubt = false;
+    for (uint i = 0u; i < push.sphereCount; ++i) {
+        if (int(i) == leaving) continue;
+        RootsR roots;
+        if (!sphereRoots(shadowRay, spheres[i], roots)) continue;
+        precise REAL margin = ERROR_MARGIN * (roots.tError + distanceError);
+        const bool nearRoot = (roots.tNear > REAL(0) && roots.tNear < lightDistance);
+        const bool farRoot = (roots.tFar > REAL(0) && roots.tFar < lightDistance);
+        const bool close = roots.grazing || abs(roots.tNear) <= margin ||
+                           abs(roots.tFar) <= margin || abs(roots.tNear - lightDistance) <= margin ||
+                           abs(roots.tFar - lightDistance) <= margin;
+        if (roots.hit && (nearRoot || farRoot)) {
+            doubt = close;
+            return true;
+        }
+        if (close && roots.tFar > -margin && roots.tNear < lightDistance + margin) doubt = true;
+    }
+    return false;
+}
+
+// The largest channel of a colour.
+REAL maxChannel(VEC3 c) { return max(max(abs(c.r), abs(c.g)), abs(c.b)); }
+
+// Lambert light from every unshadowed light at the hit, scaled by what the path kept so far.
+// What rounding could change of it goes into colourError; a shadow in doubt makes the pixel
+// uncertain when the light could change it by a step.
+VEC3 lightAt(VEC3 point, REAL pointError, VEC3 n, REAL nError, int sphere, MATERIAL_T m, REAL coef,
+             inout REAL colourError, inout bool uncertain) {
+    const REAL u = REAL_ROUNDOFF;
+    precise VEC3 colour = VEC3(REAL(0));
+    for (uint j = 0u; j < push.lightCount; ++j) {
+        const LIGHT_T light = lights[j];
+        precise VEC3 toLight = light.position - point;
+        if (dotR(n, toLight) <= REAL(0)) continue;
+        precise REAL lightDistance = sqrt(dotR(toLight, toLight));
+        precise VEC3 lightDir = (REAL(1) / lightDistance) * toLight;
+        precise REAL toLightError = pointError + u * (sizeR(light.position) + sizeR(point));
+        precise REAL dirError = toLightError / lightDistance + REAL(2) * u;
+        precise REAL strongest = coef * maxChannel(light.intensity * m.diffuse);
+        const RayR shadowRay = RayR(point, lightDir, pointError, dirError);
+        bool doubt;
+        const bool shadowed =
+            occluded(shadowRay, lightDistance, toLightError + u * lightDistance, sphere, doubt);
+        if (doubt && strongest * REAL(255) >= REAL(1)) uncertain = true;
+        if (!shadowed) {
+            precise REAL lambert = dotR(lightDir, n) * coef;
+            colour += lambert * light.intensity * m.diffuse;
+            colourError += strongest * (dirError + nError + REAL(4) * u);
+        }
+    }
+    return colour;
+}
+
+uint byteOf(REAL c) {
+    precise REAL scaled = c * REAL(255);
+    return scaled > REAL(0) ? uint(min(scaled, REAL(255))) : 0u;
+}
+
+// True when nothing later bounces can add (at most `remaining`) changes any channel's byte.
+bool settled(VEC3 colour, VEC3 remaining) {
+    for (int c = 0; c < 3; ++c) {
+        precise REAL upper = colour[c] + remaining[c];
+        if (byteOf(colour[c]) != byteOf(upper)) return false;
+    }
+    return true;
+}
+
+// The path from the start plane: light at each hit, then the mirror direction, until the
+// ray escapes, nothing is reflected, or what further bounces can add cannot change a byte.
+VEC3 traceReference(vec2 position, out uint flags) {
+    const REAL u = REAL_ROUNDOFF;
+    precise VEC3 colour = VEC3(REAL(0));
+    precise REAL coef = REAL(1);
+    RayR ray = RayR(VEC3(REAL(position.x), REAL(position.y), REAL(0)),
+                    VEC3(REAL(0), REAL(0), REAL(1)), REAL(0), REAL(0));
+    int leaving = -1;
+    bool leavingInside = false;
+    bool uncertain = false;
+    precise REAL colourError = REAL(0);
+    uint bounce;
+    for (bounce = 0u; bounce < push.maxBounces; ++bounce) {
+        HitR hit;
+        bool doubt;
+        closestHit(ray, leaving, leavingInside, hit, doubt);
+        // Another hit would change at most what this path still carries.
+        if (doubt && coef * maxChannel(VEC3(push.remainingBound)) * REAL(255) >= REAL(1))
+            uncertain = true;
+        if (hit.sphere < 0) break;
+
+        const SPHERE_T s = spheres[hit.sphere];
+        precise VEC3 point = ray.origin + hit.t * ray.dir;
+        precise VEC3 n = normalizeR(point - s.center);
+        precise REAL pointError = hit.tError + u * sizeR(point);
+        precise REAL nError = (pointError + u * (sizeR(point) + sizeR(s.center))) / s.radius +
+                              REAL(2) * u;
+        const MATERIAL_T m = materials[s.materialId];
+        colour += lightAt(point, pointError, n, nError, hit.sphere, m, coef, colourError, uncertain);
+
+        coef *= m.reflection;
+        if (coef <= REAL(0) || settled(colour, coef * VEC3(push.remainingBound))) break;
+        precise REAL reflet = REAL(2) * dotR(ray.dir, n);
+        // A mirror turns the direction's error with it, and a normal off by e turns it by 2e.
+        precise REAL dirError = ray.dirError + REAL(2) * nError + REAL(6) * u;
+        ray = RayR(point, normalizeR(ray.dir - reflet * n), pointError, dirError);
+        leaving = hit.sphere;
+        leavingInside = hit.inside;
+    }
+    flags = bounce == push.maxBounces ? RT_FLAG_BOUNCE_CAP : 0u;
+    if (uncertain || ERROR_MARGIN * colourError * REAL(255) >= REAL(1)) flags |= RT_FLAG_UNCERTAIN;
+    return colour;
+}
+
+#endif
