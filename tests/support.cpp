@@ -1,5 +1,7 @@
 #include "support.h"
 
+#include "image/compare.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -35,29 +37,15 @@ Image render(Backend& backend, const Scene& scene, Method method) {
     return backend.render(scene, {.method = method}, report);
 }
 
-Difference compare(const Image& a, const Image& b) {
-    EXPECT_EQ(a.width, b.width);
-    EXPECT_EQ(a.height, b.height);
-    Difference difference;
-    if (a.pixels.size() != b.pixels.size()) return {a.pixels.size(), 255};
-    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-        const Rgb8 p = a.pixels[i], q = b.pixels[i];
-        const int step = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
-        if (step > 0) ++difference.pixels;
-        difference.maxStep = std::max(difference.maxStep, step);
-    }
-    return difference;
-}
-
 void expectParity(const Image& gpuImage, const Image& cpuImage, const std::string& what) {
-    const Difference d = compare(gpuImage, cpuImage);
+    const ImageError d = compareImages(gpuImage, cpuImage);
     if (onLavapipe()) {
-        EXPECT_EQ(d.pixels, 0u) << what << ": " << d.pixels << " pixels differ, by up to "
-                                << d.maxStep << " steps";
+        EXPECT_EQ(d.differentPixels, 0u) << what << ": " << d.differentPixels
+                                         << " pixels differ, by up to " << d.maxStep << " steps";
         return;
     }
-    const double fraction = double(d.pixels) / double(cpuImage.pixels.size());
-    std::cout << what << " on " << gpu().deviceName() << ": " << d.pixels
+    const double fraction = double(d.differentPixels) / double(cpuImage.pixels.size());
+    std::cout << what << " on " << gpu().deviceName() << ": " << d.differentPixels
               << " pixels differ (" << 100 * fraction << " %), max " << d.maxStep << " steps\n";
     EXPECT_LE(fraction, 0.001) << what;
 }

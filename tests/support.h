@@ -23,12 +23,6 @@ bool onLavapipe();
 
 Image render(Backend& backend, const Scene& scene, Method method = Method::seed);
 
-struct Difference {
-    std::size_t pixels = 0;  // pixels with any channel different
-    int maxStep = 0;         // largest difference of one channel, in 8-bit steps
-};
-Difference compare(const Image& a, const Image& b);
-
 // GPU against CPU: byte-identical on lavapipe (measured: the prototype and every scene here);
 // elsewhere at most 0.1 % of pixels may differ (GPU sqrt and division need not round as the
 // CPU's do), and the test prints what it saw.
