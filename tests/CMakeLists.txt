@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(raytrace_tests
   support.cpp
+  accuracy_test.cpp
   atomic_file_test.cpp
   xvfb.cpp
   cli_test.cpp
@@ -11,8 +12,10 @@ add_executable(raytrace_tests
   letterbox_test.cpp
   parity_test.cpp
   parse_test.cpp
+  prepare_test.cpp
   preview_state_test.cpp
   preview_test.cpp
+  reference_test.cpp
   save_name_test.cpp
   seed_test.cpp
   tga_test.cpp)

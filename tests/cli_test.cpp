@@ -69,7 +69,9 @@ TEST(Cli, StatsPrintEveryPhaseAndTheJsonHoldsTheSameKeys) {
         EXPECT_NE(result.out.find(phase), std::string::npos) << phase;
     const auto stats = nlohmann::json::parse(test::readText(json));
     EXPECT_EQ(stats["backend"], "gpu");
-    EXPECT_EQ(stats["method"], "seed");
+    EXPECT_EQ(stats["method"], "auto");
+    ASSERT_EQ(stats["notes"].size(), 1u);  // what auto chose: float, double for some pixels
+    EXPECT_TRUE(std::string(stats["notes"][0]).starts_with("auto: float for "));
     EXPECT_EQ(stats["width"], 640);
     EXPECT_EQ(stats["height"], 480);
     EXPECT_EQ(stats["spheres"], 3);

@@ -1,0 +1,197 @@
+// host/cpu/reference.h (and shaders/reference.glsl through the GPU backend): the exact rules of
+// the reference semantics, against answers worked out by hand.
+#include "cpu/pixel.h"
+#include "cpu/reference.h"
+#include "cpu/seed.h"
+#include "support.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rt {
+namespace {
+
+using Exact = cpu::Reference<double>;
+using Robust = cpu::Reference<float>;
+
+Exact::Sphere sphereAt(glm::dvec3 centre, double radius) {
+    return {.center = centre, .radius = radius, .materialId = 0};
+}
+
+TEST(Reference, AGrazingRayHitsAtTheHandComputedDistance) {
+    // A ray along z, 1e-6 inside the silhouette of a radius-10 sphere 100 ahead: it meets the
+    // sphere at t = 100 - sqrt(r^2 - offset^2), a chord of only 2 * 0.00447.
+    const double offset = 10 - 1e-6;
+    const Exact::RayR ray{{offset, 0, -100}, {0, 0, 1}, 0, 0};
+    Exact::RootsR roots;
+    ASSERT_TRUE(Exact::sphereRoots(ray, sphereAt({0, 0, 0}, 10), roots));
+    const double halfChord = std::sqrt(10.0 * 10.0 - offset * offset);
+    EXPECT_TRUE(roots.hit);
+    EXPECT_NEAR(roots.tNear, 100 - halfChord, 1e-12);
+    EXPECT_NEAR(roots.tFar, 100 + halfChord, 1e-12);
+    // 1e-6 outside, it misses.
+    const Exact::RayR outside{{10 + 1e-6, 0, -100}, {0, 0, 1}, 0, 0};
+    EXPECT_FALSE(Exact::sphereRoots(outside, sphereAt({0, 0, 0}, 10), roots) && roots.hit);
+}
+
+TEST(Reference, FloatResolvesTheSameGrazingRayWhereTheNaiveDiscriminantCannot) {
+    // The same geometry 1000 ahead, 1e-3 inside: the chord is 2 * 0.1414. robust's
+    // (r - |l|)(r + |l|) keeps it in float; the tutorial's B * B - |f|^2 + r^2, with B * B = 1e6
+    // where a float step is 0.06, rounds r^2 - offset^2 = 0.02 to 0 and puts the hit 0.14 late.
+    const float offset = 10 - 1e-3f;
+    const double exact = 1000 - std::sqrt(100.0 - double(offset) * offset);
+    const Robust::RayR ray{{offset, 0, -1000}, {0, 0, 1}, 0, 0};
+    Robust::RootsR roots;
+    ASSERT_TRUE(Robust::sphereRoots(ray, {.center = {0, 0, 0}, .radius = 10}, roots));
+    EXPECT_TRUE(roots.hit);
+    EXPECT_NEAR(roots.tNear, exact, 1e-3);
+    float t = 2000;
+    const cpu::Ray seedRay{{offset, 0, -1000}, {0, 0, 1}};
+    ASSERT_TRUE(cpu::hitSphere(seedRay, {.center = {0, 0, 0}, .radius = 10}, t));
+    EXPECT_GT(std::abs(t - exact), 0.1);
+}
+
+// Two spheres 0.05 apart: a point on top of a large one, a small one hanging 0.05 above it,
+// a light straight above both.
+struct Gap {
+    static constexpr double gap = 0.05, small = 0.02;
+    SceneBuffersOf<double> scene;
+    glm::dvec3 point{0, 0, 0};  // on sphere 0, right under sphere 1
+    glm::dvec3 light{0, 100, 0};
+
+    Gap() {
+        scene.spheres.push_back(sphereAt({0, -10, 0}, 10));
+        scene.spheres.push_back(sphereAt({0, gap + small, 0}, small));
+    }
+};
+
+TEST(Reference, ASphereAcrossAGapOfAFewHundredthsCastsItsContactShadow) {
+    const Gap g;
+    const double distance = glm::length(g.light - g.point);
+    const Exact::RayR shadowRay{g.point, (g.light - g.point) / distance, 0, 0};
+    bool doubt = false;
+    // The point lies on sphere 0, which the shadow ray leaves; sphere 1 blocks it between
+    // t = 0.05 and t = 0.09.
+    EXPECT_TRUE(Exact::occluded(g.scene, shadowRay, distance, 0, 0, doubt));
+    EXPECT_FALSE(doubt);
+    // The tutorial ignores both roots, being within t = 0.1 of the point: its light leaks.
+    float t = float(distance);
+    const cpu::Ray seedRay{glm::vec3(g.point), glm::vec3(shadowRay.dir)};
+    const gpu::GpuSphere blocker{.center = glm::vec3(g.scene.spheres[1].center),
+                                 .radius = float(Gap::small)};
+    EXPECT_FALSE(cpu::hitSphere(seedRay, blocker, t));
+}
+
+TEST(Reference, TheSphereARayLeavesIsExcludedExactly) {
+    // A ray leaving a sphere's surface never meets that sphere again, whatever the rounding of
+    // its origin; another sphere right next to the origin still counts, at any t > 0.
+    const Gap g;
+    const Exact::RayR up{g.point, {0, 1, 0}, 0, 0};
+    Exact::HitR hit;
+    bool doubt = false;
+    Exact::closestHit(g.scene, up, 0, false, hit, doubt);  // leaving sphere 0 upwards
+    EXPECT_EQ(hit.sphere, 1);
+    EXPECT_NEAR(hit.t, Gap::gap, 1e-12);
+    const Exact::RayR down{g.point, {0, -1, 0}, 0, 0};  // as if it left sphere 1 downwards
+    Exact::closestHit(g.scene, down, 1, false, hit, doubt);
+    EXPECT_EQ(hit.sphere, 0);
+    EXPECT_EQ(hit.inside, true);  // it starts on sphere 0's surface: the far root, 20 below
+    EXPECT_NEAR(hit.t, 20, 1e-9);
+}
+
+// A staircase of mirrors: the ray under the test pixel meets sphere 0 where its normal is at 45
+// degrees, turns to -x, meets sphere 1 at 45 degrees, turns to +z, and so on, 14 hits before it
+// escapes. A light far away in the direction (-1, 0, -1) lights the even hits head-on and
+// leaves the odd ones in the dark, and every even hit sees it (a 106 clearance past the radius
+// 100 neighbours). So the pixel's value is a geometric series with a closed form:
+//   I * D * (1 + R^2 + R^4 + ... + R^12) = I * D * (1 - R^14) / (1 - R^2).
+struct Staircase {
+    static constexpr int hits = 14;
+    static constexpr double radius = 100, step = 150, reflection = 0.9, light = 0.19;
+    static constexpr int pixel = 32;
+
+    static Scene scene() {
+        const double s = std::sqrt(0.5);
+        Scene scene;
+        scene.source = "staircase";
+        scene.width = scene.height = 64;
+        scene.materials.push_back({.diffuse = {1, 1, 1}, .reflection = reflection});
+        for (int i = 0; i < hits; ++i) {
+            const int k = i / 2;
+            const glm::dvec3 hit = i % 2 == 0 ? glm::dvec3(-k * step, 0, k * step)
+                                              : glm::dvec3(-(k + 1) * step, 0, k * step);
+            const glm::dvec3 normal = i % 2 == 0 ? glm::dvec3(-s, 0, -s) : glm::dvec3(s, 0, s);
+            scene.spheres.push_back(
+                {.center = glm::dvec3(pixel, pixel, 0) + hit - radius * normal, .radius = radius});
+        }
+        scene.lights.push_back({.position = glm::dvec3(pixel, pixel, 0) + 1e7 * glm::dvec3(-s, 0, -s),
+                                .intensity = {light, light, light}});
+        return scene;
+    }
+
+    // The closed form, and the tutorial's cut after 10 hits (lit hits 0, 2, 4, 6, 8).
+    static int exactByte() { return int(255 * light * (1 - std::pow(reflection, hits)) / (1 - reflection * reflection)); }
+    static int tenBounceByte() { return int(255 * light * (1 - std::pow(reflection, 10)) / (1 - reflection * reflection)); }
+};
+
+TEST(Reference, TheMirrorStaircaseSumsItsWholeSeriesOnBothBackends) {
+    ASSERT_EQ(Staircase::exactByte(), 196);  // 196.65: far from a step boundary
+    ASSERT_EQ(Staircase::tenBounceByte(), 166);
+    const Scene scene = Staircase::scene();
+    const int p = Staircase::pixel;
+    for (Backend* backend : {&test::cpu(), &test::gpu()}) {
+        for (const Method method : {Method::float64, Method::automatic}) {
+            const Rgb8 value = test::render(*backend, scene, method).at(p, p);
+            EXPECT_EQ(value, (Rgb8{196, 196, 196})) << backend->name() << " " << methodInfo(method).name;
+        }
+        // The tutorial stops after 10 iterations, which cuts the series at 166 at best; in float
+        // its path also drifts off the staircase after a few bounces (it gives 145).
+        EXPECT_LE(test::render(*backend, scene, Method::seed).at(p, p).r, 166) << backend->name();
+    }
+}
+
+TEST(Reference, FloatKnowsItCannotFollowFourteenCurvedMirrors) {
+    // Each bounce on a radius-100 mirror 150 from the last multiplies an error about fivefold:
+    // float's last bits are gone long before the 14th hit, and robust says so.
+    const SceneBuffers buffers = prepareReference<float>(Staircase::scene());
+    unsigned flags = 0;
+    Robust::traceReference(buffers, glm::vec2(Staircase::pixel), flags);
+    EXPECT_TRUE(flags & RT_FLAG_UNCERTAIN);
+    // At the image's edge the ray meets sphere 0 once, away from the others, and escapes:
+    // nothing there is in doubt.
+    Robust::traceReference(buffers, glm::vec2(63, Staircase::pixel), flags);
+    EXPECT_FALSE(flags & RT_FLAG_UNCERTAIN);
+}
+
+TEST(Reference, ABounceCapCutsTheSeriesAndSaysSo) {
+    SceneBuffers64 buffers = prepareReference<double>(Staircase::scene());
+    buffers.maxBounces = 5;
+    unsigned flags = 0;
+    const glm::dvec3 colour =
+        Exact::traceReference(buffers, glm::vec2(Staircase::pixel), flags);
+    EXPECT_TRUE(flags & RT_FLAG_BOUNCE_CAP);
+    // Hits 0, 2 and 4 were lit before the cap: 0.19 * (1 + 0.81 + 0.6561).
+    EXPECT_NEAR(colour.r, 0.19 * (1 + 0.81 + 0.6561), 1e-6);
+}
+
+TEST(Reference, TheSeriesStopsOnceNoFurtherBounceCanChangeAByte) {
+    // The staircase with mirrors of reflection 0.5 and a light of 0.29: after the 8th hit what
+    // is left is at most 0.5^8 * 0.29 / (1 - 0.5), 0.58 of a step on top of 98.22, so the path
+    // stops there, six hits early, and still gives the closed form's byte (98.6 -> 98).
+    Scene scene = Staircase::scene();
+    scene.materials[0].reflection = 0.5;
+    scene.lights[0].intensity = {0.29, 0.29, 0.29};
+    const SceneBuffers64 buffers = prepareReference<double>(scene);
+    unsigned flags = 0;
+    const glm::dvec3 colour = Exact::traceReference(buffers, glm::vec2(Staircase::pixel), flags);
+    const double exact = 0.29 * (1 - std::pow(0.5, 14)) / (1 - 0.25);
+    EXPECT_EQ(cpu::toByte(colour.r), 98);
+    EXPECT_EQ(cpu::toByte(exact), 98);
+    // Lit hits 8, 10 and 12 would have added 0.29 * (0.5^8 + 0.5^10 + 0.5^12) = 0.0015.
+    EXPECT_NEAR(colour.r, 0.29 * (1 + 0.25 + 0.0625 + 0.015625), 1e-9);
+}
+
+}  // namespace
+}  // namespace rt
