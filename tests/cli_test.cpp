@@ -23,7 +23,7 @@ TEST(Cli, RendersTheDefaultSceneToTgaOnTheGpu) {
     const Image image = readImage(out);
     EXPECT_EQ(image.width, 640);
     EXPECT_EQ(image.height, 480);
-    EXPECT_EQ(image, test::render(test::cpu(), loadScene(defaultScene)));
+    EXPECT_EQ(image, test::render(test::cpu(), loadScene(defaultScene), Method::automatic));
 }
 
 TEST(Cli, TheTutorialsOwnCommandLineWorks) {

@@ -1,6 +1,7 @@
 // host/preview/preview.cpp end to end: the real program in a real X server (Xvfb), its window
 // looked at and driven by ImageMagick's import and xdotool, on lavapipe with the validation
 // layer on (--validate: any message makes the program exit 1).
+#include "image/compare.h"
 #include "image/read_image.h"
 #include "image/write_image.h"
 #include "scene/parse.h"
@@ -37,7 +38,8 @@ TEST(PreviewOptions, FramesNeedThePreviewAndStatsAreForHeadlessRuns) {
 #if RT_HAS_PREVIEW
 
 // The headless render, as `raytrace SCENE OUTPUT` writes it.
-Image render(const Scene& scene) { return test::render(test::gpu(), scene); }
+// What the window starts with: the CLI's default method, auto.
+Image render(const Scene& scene) { return test::render(test::gpu(), scene, Method::automatic); }
 
 // A 24-bit X server, a scene file, and the preview running on them.
 class Preview : public testing::Test {
@@ -85,7 +87,7 @@ protected:
         failure << "the window (" << seen->width << "x" << seen->height << ", '" << window.title()
                 << "') is not the expected " << expected.width << "x" << expected.height;
         if (seen->width == expected.width && seen->height == expected.height)
-            failure << ": " << test::compare(*seen, expected).pixels << " pixels differ";
+            failure << ": " << compareImages(*seen, expected).differentPixels << " pixels differ";
         return failure << "; the preview printed: " << preview->err();
     }
 
@@ -122,7 +124,7 @@ protected:
 TEST_F(Preview, TheWindowHoldsTheHeadlessRenderByteForByte) {
     const test::XWindow window =
         showing(randomScene({.seed = 11, .spheres = 24, .width = 400, .height = 300}));
-    EXPECT_TRUE(titleHas(window, "scene.txt | seed | gpu | 1 spp | "));
+    EXPECT_TRUE(titleHas(window, "scene.txt | auto | gpu | 1 spp | "));
     EXPECT_TRUE(titleHas(window, " ms"));
     // The README's screenshot: RT_SCREENSHOT_DIR=docs ctest -R TheWindowHolds
     if (const char* folder = std::getenv("RT_SCREENSHOT_DIR"))
