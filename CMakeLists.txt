@@ -8,10 +8,24 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RT_PREVIEW "Build the --preview window where GLFW is installed" ON)
-include(CTest)
+option(RT_FUZZ "Build only the libFuzzer target scene-fuzz (with clang: the fuzz preset)" OFF)
+option(RT_FUZZ_TEST "Build scene-fuzz with clang as a sub-build and run it briefly in the tests" ON)
 
-find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
+# Designated initialisers leave padding and Vulkan's optional fields out on purpose.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+# GCC 12 at -O3 warns falsely inside std::string's operator+ (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+
 find_package(glm REQUIRED)
+if(RT_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
+include(CTest)
+find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -25,12 +39,6 @@ if(RT_PREVIEW)
   endif()
 endif()
 
-# Designated initialisers leave padding and Vulkan's optional fields out on purpose.
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
-# GCC 12 at -O3 warns falsely inside std::string's operator+ (GCC bug 105651).
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-restrict)
-endif()
 if(RT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -68,6 +76,8 @@ add_library(raytracer STATIC
   host/method.cpp
   host/method_report.cpp
   host/scene/parse.cpp
+  host/scene/scene_file.cpp
+  host/scene/sections.cpp
   host/scene/prepare.cpp
   host/scene/random_scene.cpp
   host/scene/scene_text.cpp

@@ -17,6 +17,7 @@ add_executable(raytrace_tests
   preview_test.cpp
   reference_test.cpp
   save_name_test.cpp
+  scene_file_test.cpp
   seed_test.cpp
   tga_test.cpp)
 target_link_libraries(raytrace_tests PRIVATE raytracer GTest::gtest_main nlohmann_json::nlohmann_json)

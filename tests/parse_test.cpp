@@ -348,6 +348,25 @@ TEST(ParseScene, WarnsAboutUnusedSectionsInLineOrder) {
     EXPECT_TRUE(scene.lights.empty());
 }
 
+TEST(ParseScene, RefusesADuplicateKeyInASectionOfManyKeys) {
+    std::string keys;
+    for (int i = 0; i < 100; ++i) keys += "k" + std::to_string(i) + " = 1;\n";
+    EXPECT_EQ(refusal(SceneText().append("Foo {\n" + keys + "k42 = 2; }")),
+              "scene.txt:106: Foo: k42 is set twice (first at line 48)");
+}
+
+TEST(ParseScene, KeepsTheFirstHundredWarningsByLineAndCountsTheRest) {
+    std::string extra;
+    for (int i = 0; i < 150; ++i) extra += "Extra" + std::to_string(i) + " { }\n";
+    // Found last, but on the first line: it must be among those kept.
+    rt::Scene scene = parse(SceneText().set("Scene", "Camera", "1").append(extra));
+    ASSERT_EQ(scene.warnings.size(), 101u);
+    EXPECT_EQ(scene.warnings[0], "scene.txt:1: Scene: unknown key 'Camera' ignored");
+    EXPECT_EQ(scene.warnings[1], "scene.txt:5: Extra0: unknown section ignored");
+    EXPECT_EQ(scene.warnings[99], "scene.txt:103: Extra98: unknown section ignored");
+    EXPECT_EQ(scene.warnings[100], "scene.txt: 51 more warnings not shown (the first 100 by line are)");
+}
+
 // ---- Rule 3: the Scene section ---------------------------------------------------------
 
 TEST(ParseScene, RefusesAMissingSceneSection) {
