@@ -75,6 +75,7 @@ add_library(raytracer STATIC
   host/backend.cpp
   host/method.cpp
   host/method_report.cpp
+  host/render_memory.cpp
   host/scene/parse.cpp
   host/scene/scene_file.cpp
   host/scene/sections.cpp

@@ -7,6 +7,7 @@ add_executable(raytrace_tests
   atomic_file_test.cpp
   xvfb.cpp
   cli_test.cpp
+  cli_faults_test.cpp
   file_watcher_test.cpp
   keys_test.cpp
   letterbox_test.cpp
@@ -33,3 +34,7 @@ set(RT_TEST_ENVIRONMENT
 gtest_discover_tests(raytrace_tests
   PROPERTIES ENVIRONMENT "${RT_TEST_ENVIRONMENT}"
   DISCOVERY_TIMEOUT 30)
+
+if(RT_FUZZ_TEST)
+  include(${PROJECT_SOURCE_DIR}/fuzz/fuzz_test.cmake)
+endif()

@@ -128,7 +128,6 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{{defaultScene, "{out}", "--method", "magic"}, 2, "unknown method 'magic'"},
         Refusal{{defaultScene, "{out}", "--backend", "fpga"}, 2, "fpga"},
         Refusal{{defaultScene, "{dir}/out.jpg"}, 2, "write .tga or .png"},
-        Refusal{{defaultScene, "{dir}/no/such/dir/out.tga"}, 1, "cannot create a file"},
         Refusal{{defaultScene, "{out}", "--device", "9"}, 2, "--device 9"},
         Refusal{{defaultScene, "{out}", "--device", "no-such-gpu"}, 2, "no device has that name"}),
     [](const testing::TestParamInfo<Refusal>& info) { return "case" + std::to_string(info.index); });
@@ -140,20 +139,6 @@ TEST(Cli, AFailedRunLeavesAnExistingOutputUntouched) {
     const auto result = runRaytrace({defaultScene, out.string(), "--method", "magic"});
     EXPECT_EQ(result.exitCode, 2);
     EXPECT_EQ(test::readText(out), "a good old image");
-}
-
-TEST(Cli, WithoutAnyVulkanDriverTheGpuFailsClearlyAndTheCpuStillWorks) {
-    const test::TemporaryDirectory directory;
-    const std::map<std::string, std::string> noDriver{{"VK_DRIVER_FILES", "/nonexistent.json"}};
-    const auto gpu = runRaytrace({defaultScene, (directory / "gpu.tga").string()}, noDriver);
-    EXPECT_EQ(gpu.exitCode, 1);
-    EXPECT_NE(gpu.err.find("no Vulkan driver"), std::string::npos) << gpu.err;
-    EXPECT_NE(gpu.err.find("--backend cpu"), std::string::npos) << gpu.err;
-    EXPECT_FALSE(std::filesystem::exists(directory / "gpu.tga"));
-    const auto cpu =
-        runRaytrace({defaultScene, (directory / "cpu.tga").string(), "--backend", "cpu"}, noDriver);
-    EXPECT_EQ(cpu.exitCode, 0) << cpu.err;
-    EXPECT_TRUE(std::filesystem::exists(directory / "cpu.tga"));
 }
 
 }  // namespace

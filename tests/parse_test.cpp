@@ -1,6 +1,7 @@
 // The scene-file parser: one small scene per rule of the format, and the exact message of
 // every refusal (file, line, section, problem).
 #include "scene/parse.h"
+#include "support.h"
 
 #include <gtest/gtest.h>
 
@@ -77,7 +78,10 @@ private:
     std::string extra_;
 };
 
-rt::Scene parse(const std::string& text) { return rt::parseScene(text, "scene.txt"); }
+rt::Scene parse(const std::string& text) {
+    rt::test::addToFuzzCorpus(text);
+    return rt::parseScene(text, "scene.txt");
+}
 rt::Scene parse(const SceneText& text) { return parse(text.str()); }
 
 // The InputError message `run` throws, or "(accepted)".

@@ -6,9 +6,11 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
 #include <fstream>
+#include <functional>
 #include <spawn.h>
 #include <sstream>
 #include <sys/wait.h>
@@ -130,17 +132,22 @@ bool Process::running() {
     if (exitCode_) return false;
     int status = 0;
     if (::waitpid(pid_, &status, WNOHANG) != pid_) return true;
-    exitCode_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    ended(status);
     return false;
+}
+
+void Process::ended(int status) {
+    exitCode_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    signalled_ = WIFSIGNALED(status);
 }
 
 ProcessResult Process::wait() {
     if (!exitCode_) {
         int status = 0;
         ::waitpid(pid_, &status, 0);
-        exitCode_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        ended(status);
     }
-    return {*exitCode_, out(), err()};
+    return {*exitCode_, out(), err(), signalled_};
 }
 
 std::string Process::out() const { return readText(output_ / "out"); }
@@ -157,6 +164,13 @@ ProcessResult runRaytrace(const std::vector<std::string>& arguments,
     return Process(raytraceCommand(arguments), environment, unset).wait();
 }
 
+ProcessResult runRaytraceThrough(const std::vector<std::string>& wrapper,
+                                 const std::vector<std::string>& arguments) {
+    std::vector<std::string> argv = wrapper;
+    for (std::string& a : raytraceCommand(arguments)) argv.push_back(std::move(a));
+    return Process(argv).wait();
+}
+
 bool waitUntil(const std::function<bool()>& condition, double seconds) {
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -169,5 +183,13 @@ bool waitUntil(const std::function<bool()>& condition, double seconds) {
 }
 
 std::filesystem::path sourceDirectory() { return RT_SOURCE_DIR; }
+
+void addToFuzzCorpus(std::string_view text) {
+    const char* corpus = std::getenv("RT_FUZZ_CORPUS");
+    if (!corpus || text.size() > 65536) return;
+    char name[32];
+    std::snprintf(name, sizeof name, "test-%016zx", std::hash<std::string_view>{}(text));
+    std::ofstream(std::filesystem::path(corpus) / name, std::ios::binary) << text;
+}
 
 }  // namespace rt::test

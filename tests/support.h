@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rt::test {
@@ -45,6 +46,7 @@ std::string readText(const std::filesystem::path& path);
 struct ProcessResult {
     int exitCode = -1;  // 128 + signal when a signal ended it
     std::string out, err;
+    bool signalled = false;  // killed by a signal (so no handler of its own ran to the end)
 };
 
 using Environment = std::map<std::string, std::string>;
@@ -70,6 +72,8 @@ private:
     TemporaryDirectory output_;
     int pid_ = -1;
     std::optional<int> exitCode_;
+    bool signalled_ = false;
+    void ended(int status);
 };
 
 // Runs build/.../raytrace with these arguments and waits for it.
@@ -77,11 +81,19 @@ ProcessResult runRaytrace(const std::vector<std::string>& arguments,
                           const Environment& environment = {},
                           const std::vector<std::string>& unset = {});
 std::vector<std::string> raytraceCommand(const std::vector<std::string>& arguments);
+// The same, run by another command with its arguments: {"setpriv", ...}, or
+// {"/bin/sh", "-c", "ulimit -f 100 && exec \"$0\" \"$@\""}.
+ProcessResult runRaytraceThrough(const std::vector<std::string>& wrapper,
+                                 const std::vector<std::string>& arguments);
 
 // Checks `condition` every 50 ms until it holds or `seconds` have passed (they are many: the
 // machine may be loaded, and a condition that holds returns at once). True if it held.
 bool waitUntil(const std::function<bool()>& condition, double seconds = 120);
 
 std::filesystem::path sourceDirectory();
+
+// Where RT_FUZZ_CORPUS names a folder (the SceneFuzz.seedCorpus test), writes `text` there as
+// one seed input of scene-fuzz; otherwise does nothing. Texts over 64 KiB are left out.
+void addToFuzzCorpus(std::string_view text);
 
 }  // namespace rt::test

@@ -7,6 +7,7 @@
 #include "image/write_image.h"
 #include "method.h"
 #include "preview/preview.h"
+#include "render_memory.h"
 #include "scene/parse.h"
 #include "timer.h"
 #include "vulkan/devices.h"
@@ -30,6 +31,7 @@ struct Options {
     std::string statsJson;
     bool preview = false;
     std::optional<int> frames;
+    std::uint64_t maxMemory = 0;  // 0: this machine's physical memory
 };
 
 void listDevicesTo(std::ostream& out) {
@@ -75,6 +77,7 @@ int run(const Options& options) {
     const Scene scene = loadScene(options.scene);
     for (const std::string& warning : scene.warnings) std::cerr << "warning: " << warning << '\n';
     checkImageFits(format, scene.width, scene.height);
+    checkRenderMemory(scene, format, options.maxMemory ? options.maxMemory : physicalMemoryBytes());
     stats.scene = sceneTimer.milliseconds();
 
     // Opened before the render: an unwritable destination fails now, not after it.
@@ -142,6 +145,10 @@ int main(int argc, char** argv) {
         ->needs(preview);
     for (const char* headlessOnly : {"--stats", "--stats-json"})
         app.get_option(headlessOnly)->excludes(preview);
+    app.add_option("--max-memory", options.maxMemory,
+                   "refuse a render that needs more memory than this (bytes, or 512M, 4G, ...; "
+                   "default: this machine's memory, " + byteText(physicalMemoryBytes()) + ")")
+        ->transform(CLI::AsSizeValue(false));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
@@ -153,6 +160,9 @@ int main(int argc, char** argv) {
     } catch (const InputError& error) {
         std::cerr << "raytrace: " << error.what() << '\n';
         return exitInputError;
+    } catch (const std::bad_alloc&) {  // where the amount asked for is not known
+        std::cerr << "raytrace: out of memory\n";
+        return exitRuntimeError;
     } catch (const std::exception& error) {
         std::cerr << "raytrace: " << error.what() << '\n';
         return exitRuntimeError;

@@ -205,6 +205,9 @@ Scene Parser::buildScene(Section& headerSection) {
     scene.source = sections_.source();
     scene.width = imageSize(header, "Image.Width", 640);
     scene.height = imageSize(header, "Image.Height", 480);
+    const Entry* width = header.find("Image.Width");
+    const Entry* sized = width ? width : header.find("Image.Height");
+    scene.sizeLine = lineAt(sized ? sized->keyPos : headerSection.name.pos);
     const Entry& materials = require(header, "NumberOfMaterials");
     const Entry& spheres = require(header, "NumberOfSpheres");
     const Entry* lights = header.find("NumberOfLights");

@@ -33,6 +33,7 @@ struct Scene {
     std::string source;  // the file name used in messages
     int width = 640;
     int height = 480;
+    int sizeLine = 1;  // where Image.Width (else Image.Height, else Scene) is, for messages
     std::vector<Material> materials;
     std::vector<Sphere> spheres;
     std::vector<Light> lights;

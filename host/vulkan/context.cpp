@@ -82,6 +82,11 @@ vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationLog
         return instance;
     } catch (const vk::IncompatibleDriverError&) {
         throw RuntimeError(noDriver);
+    } catch (const vk::OutOfHostMemoryError&) {
+        // Measured with the loader 1.3.239: a driver manifest that is not JSON gives this.
+        throw RuntimeError("cannot create a Vulkan instance: out of host memory, which the Vulkan "
+                           "loader also reports for a driver manifest it cannot parse (is "
+                           "VK_DRIVER_FILES right?); --backend cpu renders without Vulkan");
     }
 }
 

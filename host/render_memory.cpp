@@ -1,0 +1,50 @@
+#include "render_memory.h"
+
+#include "errors.h"
+#include "layout.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <unistd.h>
+
+namespace rt {
+
+std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format) {
+    const std::uint64_t pixels = std::uint64_t(scene.width) * std::uint64_t(scene.height);
+    const std::uint64_t image = 3 * pixels;
+    const std::uint64_t writer = format == ImageFormat::png ? 2 * image : std::uint64_t(1) << 20;
+    const std::uint64_t gpuTile = 4 * std::min<std::uint64_t>(pixels, std::uint64_t(1) << 22);
+    const std::uint64_t sceneBytes =
+        scene.spheres.size() * (sizeof(Sphere) + sizeof(gpu::GpuSphere)) +
+        scene.materials.size() * (sizeof(Material) + sizeof(gpu::GpuMaterial)) +
+        scene.lights.size() * (sizeof(Light) + sizeof(gpu::GpuLight));
+    return image + writer + gpuTile + sceneBytes;
+}
+
+std::uint64_t physicalMemoryBytes() {
+    return std::uint64_t(::sysconf(_SC_PHYS_PAGES)) * std::uint64_t(::sysconf(_SC_PAGESIZE));
+}
+
+std::string byteText(std::uint64_t bytes) {
+    const char* units[] = {"KiB", "MiB", "GiB", "TiB"};
+    if (bytes < 1024) return std::to_string(bytes) + " bytes";
+    double value = double(bytes) / 1024;
+    int unit = 0;
+    for (; value >= 1024 && unit < 3; ++unit) value /= 1024;
+    char text[32];
+    std::snprintf(text, sizeof text, value < 10 ? "%.1f %s" : "%.0f %s", value, units[unit]);
+    return text;
+}
+
+void checkRenderMemory(const Scene& scene, ImageFormat format, std::uint64_t limit) {
+    const std::uint64_t needed = renderMemoryBytes(scene, format);
+    if (needed <= limit) return;
+    throw InputError(scene.source + ":" + std::to_string(scene.sizeLine) + ": the " +
+                     std::to_string(scene.width) + " x " + std::to_string(scene.height) +
+                     " image needs about " + byteText(needed) + " (" + std::to_string(needed) +
+                     " bytes) to render and write as " +
+                     (format == ImageFormat::png ? "PNG" : "TGA") + ", more than --max-memory " +
+                     byteText(limit) + " allows; render it smaller or raise --max-memory");
+}
+
+}  // namespace rt

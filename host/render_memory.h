@@ -1,0 +1,28 @@
+// How much memory a render needs, so that one that cannot fit is refused before it starts
+// (exit 2) rather than failing or being killed half-way. Kept in one small function, to change
+// with how images are rendered and written (tiles streamed to the file would need far less).
+#pragma once
+
+#include "image/write_image.h"
+#include "scene/scene.h"
+
+#include <cstdint>
+#include <string>
+
+namespace rt {
+
+// The bytes held at once at the peak of a render: the whole image, the writer's buffers (stb's
+// PNG encoder filters and compresses a copy of the whole image; TGA goes out in 1 MiB bands),
+// a GPU tile of mapped readback memory, and the scene as written and as buffers.
+std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format);
+
+// This machine's physical memory: the default limit, since a render beyond it could only swap
+// or be killed.
+std::uint64_t physicalMemoryBytes();
+
+// Throws InputError "file:line: the W x H image needs about N GiB ..., more than ... allows".
+void checkRenderMemory(const Scene& scene, ImageFormat format, std::uint64_t limit);
+
+std::string byteText(std::uint64_t bytes);  // "1.5 GiB", "640 KiB", "12 bytes"
+
+}  // namespace rt
