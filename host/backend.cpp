@@ -7,7 +7,7 @@ namespace rt {
 
 std::unique_ptr<Backend> makeBackend(const BackendOptions& options) {
     if (options.kind == BackendKind::cpu) return makeCpuBackend(options.threads);
-    return makeGpuBackend(options.device, options.validation);
+    return makeGpuBackend(options);
 }
 
 }  // namespace rt

@@ -43,6 +43,7 @@ struct BackendOptions {
     BackendKind kind = BackendKind::gpu;
     std::optional<std::string> device;  // GPU: an index from --list-devices or part of a name
     bool validation = false;            // GPU: Khronos validation layer; any message is an error
+    bool thoroughValidation = false;    // GPU: also sync, GPU-assisted, best practices (implies validation)
     unsigned threads = 0;               // CPU: 0 means every core
 };
 

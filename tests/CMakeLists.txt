@@ -17,10 +17,12 @@ add_executable(raytrace_tests
   preview_state_test.cpp
   preview_test.cpp
   reference_test.cpp
+  render_memory_test.cpp
   save_name_test.cpp
   scene_file_test.cpp
   seed_test.cpp
-  tga_test.cpp)
+  tga_test.cpp
+  validation_test.cpp)
 target_link_libraries(raytrace_tests PRIVATE raytracer GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(raytrace_tests PRIVATE
   RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -55,7 +55,7 @@ TEST(Cli, HelpNamesTheOptionsAndExitsZero) {
     EXPECT_EQ(result.exitCode, 0);
     for (const char* option : {"--backend", "--method", "--device", "--list-devices", "--stats",
                                "--stats-json", "--threads", "--validate", "--preview",
-                               "--frames"})
+                               "--frames", "--validate-thorough", "--max-memory"})
         EXPECT_NE(result.out.find(option), std::string::npos) << option;
 }
 

@@ -134,6 +134,9 @@ int main(int argc, char** argv) {
     app.add_option("--threads", options.backend.threads, "CPU backend threads (default: all cores)");
     app.add_flag("--validate", options.backend.validation,
                  "enable the Khronos validation layer; any message fails the run");
+    app.add_flag("--validate-thorough", options.backend.thoroughValidation,
+                 "--validate with synchronisation, GPU-assisted and best-practices checks too "
+                 "(slow: the layer instruments the shader)");
     app.add_flag("--stats", options.stats, "print the device and each phase's time in ms");
     app.add_option("--stats-json", options.statsJson, "write the --stats figures as JSON");
     CLI::Option* preview = app.add_flag(

@@ -8,6 +8,7 @@
 #include "preview/save_name.h"
 #include "preview/window.h"
 #include "timer.h"
+#include "vulkan/gpu_backend.h"
 #include "vulkan/presenter.h"
 
 #include <atomic>
@@ -91,7 +92,7 @@ void runPreview(const PreviewOptions& options) {
     Window window(state.scene().width, state.scene().height, state.title());
     const std::unique_ptr<vulkan::Presenter> presenter =
         vulkan::makePresenter({.device = options.backend.device,
-                               .validation = options.backend.validation,
+                               .validation = validationLevel(options.backend),
                                .window = window.surface()});
     Backends backends(*presenter, options.backend.threads);
     std::atomic<bool> sceneChanged{false};

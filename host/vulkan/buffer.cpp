@@ -19,10 +19,13 @@ vk::raii::Buffer createBuffer(const Context& context, vk::DeviceSize size,
 
 // The first memory type the buffer may live in that has every wanted property; failing
 // that, any host-visible one.
-std::uint32_t chooseMemoryType(const Context& context, const vk::raii::Buffer& buffer,
-                               MemoryUse use) {
+vk::MemoryRequirements requirementsOf(const Context& context, vk::DeviceSize size,
+                                      vk::BufferUsageFlags usage) {
+    return createBuffer(context, size, usage).getMemoryRequirements();
+}
+
+std::uint32_t chooseMemoryType(const Context& context, std::uint32_t allowed, MemoryUse use) {
     const vk::PhysicalDeviceMemoryProperties memory = context.physicalDevice.getMemoryProperties();
-    const std::uint32_t allowed = buffer.getMemoryRequirements().memoryTypeBits;
     const vk::MemoryPropertyFlags wanted =
         use == MemoryUse::upload ? Property::eDeviceLocal | Property::eHostVisible
                                  : Property::eHostVisible | Property::eHostCached;
@@ -33,9 +36,8 @@ std::uint32_t chooseMemoryType(const Context& context, const vk::raii::Buffer& b
     throw RuntimeError("the device offers no host-visible memory for a buffer");
 }
 
-vk::raii::DeviceMemory allocate(const Context& context, const vk::raii::Buffer& buffer,
+vk::raii::DeviceMemory allocate(const Context& context, vk::DeviceSize bytes,
                                 std::uint32_t memoryType) {
-    const vk::DeviceSize bytes = buffer.getMemoryRequirements().size;
     try {
         return vk::raii::DeviceMemory(context.device, vk::MemoryAllocateInfo{
                                                           .allocationSize = bytes,
@@ -55,12 +57,23 @@ Buffer::Buffer(const Context& context, vk::DeviceSize size, MemoryUse use,
                vk::BufferUsageFlags usage)
     : context_(context),
       size_(size),
+      requirements_(requirementsOf(context, size, usage)),
+      memoryType_(chooseMemoryType(context, requirements_.memoryTypeBits, use)),
+      memory_(allocate(context, requirements_.size, memoryType_)),
       buffer_(createBuffer(context, size, usage)),
-      memoryType_(chooseMemoryType(context, buffer_, use)),
-      memory_(allocate(context, buffer_, memoryType_)),
       coherent_(bool(context.physicalDevice.getMemoryProperties().memoryTypes[memoryType_].propertyFlags &
                      Property::eHostCoherent)),
-      mapped_((buffer_.bindMemory(*memory_, 0), memory_.mapMemory(0, VK_WHOLE_SIZE))) {}
+      mapped_(bindAndMap()) {}
+
+void* Buffer::bindAndMap() {
+    // Asked of the buffer itself too: the spec promises the same answer, best practices wants
+    // it asked, and a driver that broke the promise would fail here rather than corrupt memory.
+    const vk::MemoryRequirements own = buffer_.getMemoryRequirements();
+    if (own.size > requirements_.size || (own.memoryTypeBits & (1u << memoryType_)) == 0)
+        throw RuntimeError("the Vulkan driver gave two like buffers different memory requirements");
+    buffer_.bindMemory(*memory_, 0);
+    return memory_.mapMemory(0, VK_WHOLE_SIZE);
+}
 
 void Buffer::flush() {
     if (!coherent_) context_.device.flushMappedMemoryRanges(vk::MappedMemoryRange{

@@ -32,12 +32,18 @@ public:
 
 private:
     void flush();
+    void* bindAndMap();
 
     const Context& context_;
     vk::DeviceSize size_;
-    vk::raii::Buffer buffer_;
+    // The memory before the buffer, so that vk::raii destroys the buffer first: freeing memory
+    // that a buffer is still bound to is legal, but the validation layer warns about it. The
+    // requirements come from an identical buffer made only to ask: buffers created alike have
+    // equal requirements (Vulkan spec, vkGetBufferMemoryRequirements).
+    vk::MemoryRequirements requirements_;
     std::uint32_t memoryType_;
     vk::raii::DeviceMemory memory_;
+    vk::raii::Buffer buffer_;
     bool coherent_;
     void* mapped_;
 };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cstring>
@@ -47,7 +48,24 @@ bool hasLayer(const vk::raii::Context& loader, std::string_view name) {
     });
 }
 
+bool layerHasExtension(const vk::raii::Context& loader, std::string_view extension) {
+    const auto extensions = loader.enumerateInstanceExtensionProperties(std::string(validationLayer));
+    return std::ranges::any_of(extensions, [&](const vk::ExtensionProperties& e) {
+        return extension == e.extensionName.data();
+    });
+}
+
+// The checks beyond the default ones. GPU-assisted validation takes a descriptor set slot
+// for itself; the reserve flag hides it from the device's limits, so nothing else takes it.
+constexpr std::array thoroughChecks{
+    vk::ValidationFeatureEnableEXT::eSynchronizationValidation,
+    vk::ValidationFeatureEnableEXT::eGpuAssisted,
+    vk::ValidationFeatureEnableEXT::eGpuAssistedReserveBindingSlot,
+    vk::ValidationFeatureEnableEXT::eBestPractices,
+};
+
 vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationLog* log,
+                                  ValidationLevel level,
                                   const std::vector<std::string>& windowExtensions = {}) {
     const vk::ApplicationInfo application{
         .pApplicationName = "raytrace",
@@ -68,8 +86,22 @@ vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationLog
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
         messengerInfo = log->messengerInfo();
     }
+    const vk::ValidationFeaturesEXT features{
+        .pNext = &messengerInfo,
+        .enabledValidationFeatureCount = std::uint32_t(thoroughChecks.size()),
+        .pEnabledValidationFeatures = thoroughChecks.data(),
+    };
+    if (level == ValidationLevel::thorough) {
+        if (!layerHasExtension(loader, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME))
+            throw RuntimeError("thorough validation needs VK_EXT_validation_features, which "
+                               "this validation layer does not offer");
+        extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
+    }
+    const void* chain = level == ValidationLevel::thorough ? static_cast<const void*>(&features)
+                        : log                              ? &messengerInfo
+                                                           : nullptr;
     const vk::InstanceCreateInfo info{
-        .pNext = log ? &messengerInfo : nullptr,
+        .pNext = chain,
         .pApplicationInfo = &application,
         .enabledLayerCount = std::uint32_t(layers.size()),
         .ppEnabledLayerNames = layers.data(),
@@ -205,7 +237,7 @@ vk::raii::Device createDevice(const vk::raii::PhysicalDevice& physicalDevice,
 
 std::vector<DeviceInfo> listDevices() {
     const vk::raii::Context loader;
-    const vk::raii::Instance instance = createInstance(loader, nullptr);
+    const vk::raii::Instance instance = createInstance(loader, nullptr, ValidationLevel::off);
     const vk::raii::PhysicalDevices devices(instance);
     std::vector<DeviceInfo> infos;
     for (std::uint32_t i = 0; i < devices.size(); ++i) infos.push_back(describe(devices[i], i));
@@ -213,8 +245,8 @@ std::vector<DeviceInfo> listDevices() {
 }
 
 Context::Context(const ContextOptions& options)
-    : log(options.validation ? std::make_unique<ValidationLog>() : nullptr),
-      instance(createInstance(loader, log.get(),
+    : log(options.validation != ValidationLevel::off ? std::make_unique<ValidationLog>() : nullptr),
+      instance(createInstance(loader, log.get(), options.validation,
                               options.window ? options.window->instanceExtensions
                                              : std::vector<std::string>{})),
       messenger(log ? vk::raii::DebugUtilsMessengerEXT(instance, log->messengerInfo())

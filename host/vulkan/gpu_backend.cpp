@@ -109,10 +109,7 @@ public:
         : sharedContext_(std::move(context)),
           context_(*sharedContext_),
           commandPool_(context_.device,
-                       vk::CommandPoolCreateInfo{
-                           .flags = vk::CommandPoolCreateFlagBits::eResetCommandBuffer,
-                           .queueFamilyIndex = context_.queueFamily,
-                       }),
+                       vk::CommandPoolCreateInfo{.queueFamilyIndex = context_.queueFamily}),
           commandBuffer_(std::move(vk::raii::CommandBuffers(
                                        context_.device,
                                        vk::CommandBufferAllocateInfo{
@@ -264,7 +261,7 @@ private:
 
     void dispatch(const TracePipeline& pipeline, const DeviceScene& deviceScene,
                   const gpu::PushConstants& push) {
-        commandBuffer_.reset();
+        commandPool_.reset();  // its one command buffer with it (best practices: not one by one)
         commandBuffer_.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
         commandBuffer_.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline.pipeline);
         commandBuffer_.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline.layout, 0,
@@ -299,9 +296,14 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Backend> makeGpuBackend(const std::optional<std::string>& device, bool validation) {
-    return makeGpuBackend(
-        std::make_shared<Context>(ContextOptions{.device = device, .validation = validation}));
+vulkan::ValidationLevel validationLevel(const BackendOptions& options) {
+    if (options.thoroughValidation) return ValidationLevel::thorough;
+    return options.validation ? ValidationLevel::standard : ValidationLevel::off;
+}
+
+std::unique_ptr<Backend> makeGpuBackend(const BackendOptions& options) {
+    return makeGpuBackend(std::make_shared<Context>(
+        ContextOptions{.device = options.device, .validation = validationLevel(options)}));
 }
 
 std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<Context> context) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "backend.h"
+#include "vulkan/context_options.h"
 
 #include <memory>
 #include <optional>
@@ -13,8 +14,10 @@ namespace vulkan {
 class Context;
 }
 
-// On a headless context of its own.
-std::unique_ptr<Backend> makeGpuBackend(const std::optional<std::string>& device, bool validation);
+// On a headless context of its own: the device and validation of `options`.
+std::unique_ptr<Backend> makeGpuBackend(const BackendOptions& options);
+vulkan::ValidationLevel validationLevel(const BackendOptions& options);
+
 // On a context it shares: the preview traces and presents on one device.
 std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<vulkan::Context> context);
 

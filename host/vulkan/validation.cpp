@@ -1,15 +1,34 @@
 #include "vulkan/validation.h"
 
+#include <algorithm>
+#include <array>
 #include <iostream>
+#include <string_view>
 
 namespace rt::vulkan {
 
 namespace {
 
+// Best-practices warnings that are right in general and wrong here, each with its reason.
+constexpr std::array<std::string_view, 3> justified{
+    // "VK_EXT_debug_utils and VK_EXT_validation_features are meant for debugging": they are
+    // enabled only when validation is asked for, which is debugging.
+    "UNASSIGNED-BestPractices-vkCreateInstance-specialuse-extension-debugging",
+    // "Make one large allocation and sub-allocate": a render allocates four buffers once
+    // (spheres, materials, lights, one tile of pixels), the first three a few bytes a sphere.
+    // Four vkAllocateMemory calls per render cost nothing next to the trace; sub-allocation
+    // would need an allocator for no gain that can be measured.
+    "UNASSIGNED-BestPractices-vkAllocateMemory-small-allocation",
+    "UNASSIGNED-BestPractices-vkBindMemory-small-dedicated-allocation",
+};
+
 VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                          VkDebugUtilsMessageTypeFlagsEXT,
                                          const VkDebugUtilsMessengerCallbackDataEXT* data,
                                          void* log) {
+    if (data->pMessageIdName &&
+        std::ranges::find(justified, std::string_view(data->pMessageIdName)) != justified.end())
+        return VK_FALSE;
     const char* level =
         severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning";
     std::string message = std::string("vulkan validation ") + level + ": " + data->pMessage;

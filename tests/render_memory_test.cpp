@@ -1,0 +1,61 @@
+// host/render_memory.cpp: the memory a render needs, and the refusal of one that needs more.
+#include "render_memory.h"
+
+#include "layout.h"
+
+#include <gtest/gtest.h>
+
+namespace rt {
+namespace {
+
+Scene sized(int width, int height) {
+    Scene scene;
+    scene.source = "scene.txt";
+    scene.width = width;
+    scene.height = height;
+    scene.sizeLine = 5;
+    return scene;
+}
+
+TEST(RenderMemory, CountsTheImageTheWriterAndTheGpuTile) {
+    // 3 bytes a pixel, a 1 MiB TGA band, a GPU tile of 4 bytes a pixel (at most 4 Mi pixels).
+    EXPECT_EQ(renderMemoryBytes(sized(100, 10), ImageFormat::tga), 3000u + (1u << 20) + 4000u);
+    // stb's PNG encoder: a filtered copy and its compressed output, about twice the image.
+    EXPECT_EQ(renderMemoryBytes(sized(100, 10), ImageFormat::png), 9000u + 4000u);
+    EXPECT_EQ(renderMemoryBytes(sized(65535, 65535), ImageFormat::tga),
+              3ull * 65535 * 65535 + (1u << 20) + (16u << 20));
+}
+
+TEST(RenderMemory, CountsTheScene) {
+    Scene scene = sized(1, 1);
+    const auto empty = renderMemoryBytes(scene, ImageFormat::tga);
+    scene.spheres.resize(1000);
+    EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga) - empty,
+              1000 * (sizeof(Sphere) + sizeof(gpu::GpuSphere)));
+}
+
+TEST(RenderMemory, RefusesMoreThanTheLimitNamingTheLineOfTheSize) {
+    const Scene scene = sized(1000, 1000);
+    const auto needed = renderMemoryBytes(scene, ImageFormat::tga);
+    EXPECT_NO_THROW(checkRenderMemory(scene, ImageFormat::tga, needed));
+    try {
+        checkRenderMemory(scene, ImageFormat::tga, needed - 1);
+        FAIL() << "accepted";
+    } catch (const InputError& error) {
+        EXPECT_EQ(std::string(error.what()),
+                  "scene.txt:5: the 1000 x 1000 image needs about 7.7 MiB (" +
+                      std::to_string(needed) + " bytes) to render and write as TGA, more than "
+                      "--max-memory 7.7 MiB allows; render it smaller or raise --max-memory");
+    }
+}
+
+TEST(RenderMemory, WritesSizesForPeople) {
+    EXPECT_EQ(byteText(12), "12 bytes");
+    EXPECT_EQ(byteText(1536), "1.5 KiB");
+    EXPECT_EQ(byteText(640u << 10), "640 KiB");
+    EXPECT_EQ(byteText(3ull << 40), "3.0 TiB");
+    EXPECT_GT(physicalMemoryBytes(), 1u << 28);  // any machine that runs these tests
+}
+
+}  // namespace
+}  // namespace rt
