@@ -3,9 +3,8 @@
 #include "scene/scene_file.h"
 
 #include <algorithm>
-#include <bit>
 #include <functional>
-#include <unordered_map>
+#include <optional>
 
 namespace rt::scene {
 
@@ -13,7 +12,7 @@ namespace {
 
 constexpr std::string_view delimiters = "{}=;";
 // Up to this many keys a section checks for a repeated key by comparing them one by one;
-// beyond, with a hash map of its own (so a section of a million keys stays linear).
+// beyond, with a NameIndex of its own (so a section of a million keys stays linear and lean).
 constexpr std::size_t fewKeys = 16;
 
 std::uint32_t findFirst(std::string_view text, std::string_view what, std::uint32_t pos) {
@@ -39,7 +38,7 @@ const Entry* Entries::find(std::string_view key) const {
 }
 
 Sections::Sections(std::string text, std::string source)
-    : source_(std::move(source)), text_(std::move(text)), slots_(16, 0) {
+    : source_(std::move(source)), text_(std::move(text)) {
     if (text_.size() > maxSceneBytes)
         throw InputError(source_ + ": is larger than a scene file may be (1 GiB)");
     compact();
@@ -85,15 +84,14 @@ void Sections::readSections() {
             fail(pos, "expected '{' after " + quoted(name));
         }
         if (name.empty()) fail(brace, "'{' without a section name");
-        std::uint32_t& slot = slotFor(name);
-        if (slot != 0) {
+        if (const std::uint32_t* first = index_.find(name)) {
             fail(pos, clip(name) + " is defined twice (first at line " +
-                          std::to_string(lineAt(sections_[slot - 1].name.pos)) + ")");
+                          std::to_string(lineAt(sections_[*first].name.pos)) + ")");
         }
         Section section{.name = {pos, std::uint32_t(name.size())}};
         pos = readSection(section, brace + 1);
         sections_.push_back(section);
-        index(sections_.back());
+        index_.insert(name, std::uint32_t(sections_.size() - 1));
     }
     sections_.shrink_to_fit();
     std::vector<Entry>().swap(scratch_);
@@ -103,7 +101,8 @@ std::uint32_t Sections::readSection(Section& section, std::uint32_t pos) {
     const std::string_view chars = text_;
     section.body.pos = pos;
     scratch_.clear();
-    std::unordered_map<std::string_view, std::uint32_t> manyKeys;  // key -> its pos
+    const auto keyAt = [this](std::uint32_t p) { return this->keyAt(p); };
+    std::optional<NameIndex<decltype(keyAt)>> manyKeys;  // of key positions, past fewKeys
     for (;;) {
         const std::uint32_t mark = findFirst(chars, delimiters, pos);
         if (mark == chars.size()) fail(section, section.name.pos, "missing '}' (the section is never closed)");
@@ -136,9 +135,11 @@ std::uint32_t Sections::readSection(Section& section, std::uint32_t pos) {
                 if (e.key == key) firstPos = e.keyPos;
             scratch_.push_back({.key = key, .keyPos = pos});
         } else {
-            if (manyKeys.empty())
-                for (const Entry& e : scratch_) manyKeys.emplace(e.key, e.keyPos);
-            firstPos = manyKeys.try_emplace(key, pos).first->second;
+            if (!manyKeys) {
+                manyKeys.emplace(keyAt);
+                for (const Entry& e : scratch_) manyKeys->insert(e.key, e.keyPos);
+            }
+            firstPos = manyKeys->insert(key, pos);
         }
         if (firstPos != pos) {
             fail(section, pos, clip(key) + " is set twice (first at line " +
@@ -148,26 +149,13 @@ std::uint32_t Sections::readSection(Section& section, std::uint32_t pos) {
     }
 }
 
-// Open addressing with linear probing, at most half full: 4 bytes a slot and no node per name.
-std::uint32_t& Sections::slotFor(std::string_view name) {
-    const std::size_t mask = slots_.size() - 1;
-    for (std::size_t i = std::hash<std::string_view>{}(name) & mask;; i = (i + 1) & mask) {
-        std::uint32_t& slot = slots_[i];
-        if (slot == 0 || text(sections_[slot - 1].name) == name) return slot;
-    }
-}
-
-void Sections::index(const Section& section) {
-    if (2 * sections_.size() > slots_.size()) {
-        slots_.assign(std::bit_ceil(4 * sections_.size()), 0);  // a power of two, for the mask
-        for (std::uint32_t i = 0; i + 1 < sections_.size(); ++i) slotFor(text(sections_[i].name)) = i + 1;
-    }
-    slotFor(text(section.name)) = std::uint32_t(sections_.size());
+std::string_view Sections::keyAt(std::uint32_t pos) const {
+    return std::string_view(text_).substr(pos, findFirst(text_, "=", pos) - pos);
 }
 
 Section* Sections::find(std::string_view name) {
-    const std::uint32_t slot = slotFor(name);
-    return slot == 0 ? nullptr : &sections_[slot - 1];
+    const std::uint32_t* index = index_.find(name);
+    return index ? &sections_[*index] : nullptr;
 }
 
 // The body was checked when it was read: every entry is `key=value;`.

@@ -8,6 +8,7 @@
 #include "errors.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,11 +39,59 @@ struct Entries {
     const Entry* find(std::string_view key) const;
 };
 
+// Names in the compact text, found by hashing: an open-addressing table of 32-bit values (a
+// section's index, a key's position), each value's name read back from the text by `NameOf`
+// when it is compared. 4 bytes a slot, between a quarter and half full, no node per name.
+template <class NameOf>
+class NameIndex {
+public:
+    explicit NameIndex(NameOf nameOf) : nameOf_(nameOf), slots_(16, empty) {}
+
+    // The value already in under `name`, or `value`, which is then added.
+    std::uint32_t insert(std::string_view name, std::uint32_t value) {
+        if (2 * (count_ + 1) > slots_.size()) grow();
+        std::uint32_t& slot = slots_[slotOf(name)];
+        if (slot == empty) {
+            slot = value;
+            ++count_;
+        }
+        return slot;
+    }
+
+    const std::uint32_t* find(std::string_view name) const {
+        const std::uint32_t& slot = slots_[slotOf(name)];
+        return slot == empty ? nullptr : &slot;
+    }
+
+private:
+    static constexpr std::uint32_t empty = ~std::uint32_t(0);
+
+    std::size_t slotOf(std::string_view name) const {
+        const std::size_t mask = slots_.size() - 1;
+        std::size_t i = std::hash<std::string_view>{}(name) & mask;
+        while (slots_[i] != empty && nameOf_(slots_[i]) != name) i = (i + 1) & mask;
+        return i;
+    }
+
+    void grow() {
+        std::vector<std::uint32_t> old(2 * slots_.size(), empty);
+        old.swap(slots_);
+        for (const std::uint32_t value : old)
+            if (value != empty) slots_[slotOf(nameOf_(value))] = value;
+    }
+
+    NameOf nameOf_;
+    std::vector<std::uint32_t> slots_;  // a power of two of them, for the mask
+    std::size_t count_ = 0;
+};
+
 class Sections {
 public:
     // Compacts `text` in place and reads its sections. Throws InputError
     // ("source:line: Section: problem") at the first syntax error.
     Sections(std::string text, std::string source);
+    Sections(const Sections&) = delete;  // its index refers to it
+    Sections& operator=(const Sections&) = delete;
 
     const std::string& source() const { return source_; }
     std::string_view text(Span span) const { return std::string_view(text_).substr(span.pos, span.size); }
@@ -61,8 +110,7 @@ private:
     void compact();
     void readSections();
     std::uint32_t readSection(Section& section, std::uint32_t pos);  // returns the pos after '}'
-    void index(const Section& section);
-    std::uint32_t& slotFor(std::string_view name);
+    std::string_view keyAt(std::uint32_t pos) const;  // the key that starts at pos
 
     std::string source_;
     std::string text_;
@@ -71,8 +119,14 @@ private:
     };
     std::vector<LineStart> lines_;  // one per line that keeps a character, not per character
     std::vector<Section> sections_;
-    std::vector<std::uint32_t> slots_;  // open addressing by name: index + 1, or 0 when empty
-    std::vector<Entry> scratch_;        // the entries of the section being read
+    struct SectionName {
+        const Sections* sections;
+        std::string_view operator()(std::uint32_t index) const {
+            return sections->name(sections->sections_[index]);
+        }
+    };
+    NameIndex<SectionName> index_{SectionName{this}};
+    std::vector<Entry> scratch_;  // the entries of the section being read
 };
 
 // A piece of the user's text for a message: a huge value is cut, not copied whole.
