@@ -24,7 +24,9 @@ public:
 
     template <class T>
     void upload(std::span<const T> data) {
-        std::memcpy(mapped_, data.data(), data.size_bytes());
+        // An empty vector's data() may be null, and memcpy from null is undefined even for
+        // 0 bytes (UBSan found it: a scene without lights).
+        if (!data.empty()) std::memcpy(mapped_, data.data(), data.size_bytes());
         flush();
     }
     // Makes the kernel's writes visible to the host, for memory that is not coherent.
