@@ -37,6 +37,16 @@ void keepDriversMapped() {
         },
         nullptr);
 }
+
+// The one leak suppressed, read by LeakSanitizer at exit in every ASan build of the program and
+// the tests. The Khronos validation layer 1.3.239 with synchronisation validation
+// (--validate-thorough) leaves 3844 bytes in 14 allocations: all "indirect" (a cycle of the
+// layer's own objects that nothing points to after vkDestroyInstance), every frame inside the
+// layer. Measured by enabling each feature alone through VK_LAYER_ENABLES: GPU-assisted and
+// best-practices validation leak nothing.
+extern "C" const char* __lsan_default_suppressions() {
+    return "leak:libVkLayer_khronos_validation.so\n";
+}
 #else
 void keepDriversMapped() {}
 #endif
