@@ -30,9 +30,14 @@ TEST(PreviewOptions, FramesNeedThePreviewAndStatsAreForHeadlessRuns) {
     const auto frames = runRaytrace({defaultScene, "out.tga", "--frames", "2"});
     EXPECT_EQ(frames.exitCode, 2);
     EXPECT_NE(frames.err.find("--frames requires --preview"), std::string::npos) << frames.err;
-    const auto stats = runRaytrace({defaultScene, "--preview", "--stats"});
-    EXPECT_EQ(stats.exitCode, 2);
-    EXPECT_NE(stats.err.find("excludes"), std::string::npos) << stats.err;
+    for (const char* headlessOnly : {"--stats", "--validate-thorough"}) {
+        const auto stats = runRaytrace({defaultScene, "--preview", headlessOnly});
+        EXPECT_EQ(stats.exitCode, 2) << headlessOnly;
+        EXPECT_NE(stats.err.find("excludes"), std::string::npos) << stats.err;
+    }
+    const auto memory = runRaytrace({defaultScene, "--preview", "--max-memory", "1G"});
+    EXPECT_EQ(memory.exitCode, 2);
+    EXPECT_NE(memory.err.find("excludes"), std::string::npos) << memory.err;
 }
 
 #if RT_HAS_PREVIEW

@@ -146,12 +146,15 @@ int main(int argc, char** argv) {
                    "with --preview: render and present N frames, then quit (for tests)")
         ->check(CLI::PositiveNumber)
         ->needs(preview);
-    for (const char* headlessOnly : {"--stats", "--stats-json"})
-        app.get_option(headlessOnly)->excludes(preview);
     app.add_option("--max-memory", options.maxMemory,
                    "refuse a render that needs more memory than this (bytes, or 512M, 4G, ...; "
                    "default: this machine's memory, " + byteText(physicalMemoryBytes()) + ")")
         ->transform(CLI::AsSizeValue(false));
+    // --max-memory guards the image written to a file; --validate-thorough has been run over
+    // the headless render paths only (tests/validation_test.cpp), not the preview's swapchain.
+    for (const char* headlessOnly :
+         {"--stats", "--stats-json", "--max-memory", "--validate-thorough"})
+        app.get_option(headlessOnly)->excludes(preview);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
