@@ -129,6 +129,8 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{{defaultScene, "{out}", "--backend", "fpga"}, 2, "fpga"},
         Refusal{{defaultScene, "{dir}/out.jpg"}, 2, "write .tga or .png"},
         Refusal{{defaultScene, "{out}", "--device", "9"}, 2, "--device 9"},
+        Refusal{{defaultScene, "{out}", "--threads", "100000"}, 2, "--threads"},
+        Refusal{{defaultScene, "{out}", "--max-memory", "lots"}, 2, "--max-memory"},
         Refusal{{defaultScene, "{out}", "--device", "no-such-gpu"}, 2, "no device has that name"}),
     [](const testing::TestParamInfo<Refusal>& info) { return "case" + std::to_string(info.index); });
 

@@ -131,7 +131,9 @@ int main(int argc, char** argv) {
     app.add_option("--device", options.backend.device,
                    "GPU to use: an index or part of a name from --list-devices");
     app.add_flag("--list-devices", options.listDevices, "list the Vulkan devices and exit");
-    app.add_option("--threads", options.backend.threads, "CPU backend threads (default: all cores)");
+    // Refused rather than hit: a hundred thousand threads would fail half-way through starting.
+    app.add_option("--threads", options.backend.threads, "CPU backend threads (default: all cores)")
+        ->check(CLI::Range(1u, 1024u));
     app.add_flag("--validate", options.backend.validation,
                  "enable the Khronos validation layer; any message fails the run");
     app.add_flag("--validate-thorough", options.backend.thoroughValidation,
