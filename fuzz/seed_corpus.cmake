@@ -3,7 +3,7 @@
 # tests parse (raytrace_tests writes them where RT_FUZZ_CORPUS points).
 file(REMOVE_RECURSE ${CORPUS})
 file(MAKE_DIRECTORY ${CORPUS})
-file(GLOB scenes ${SCENES}/*.txt)
+file(GLOB_RECURSE scenes ${SCENES}/*.txt)  # scenes/stress/ too
 file(COPY ${scenes} DESTINATION ${CORPUS})
 execute_process(COMMAND ${CMAKE_COMMAND} -E env RT_FUZZ_CORPUS=${CORPUS} ${TESTS}
                         --gtest_filter=ParseScene.*
