@@ -14,8 +14,8 @@ namespace rt {
 // The bytes held at once at the peak of a render: the whole image, the writer's buffers (stb's
 // PNG encoder filters and compresses a copy of the whole image; TGA goes out in 1 MiB bands),
 // a GPU tile of mapped readback memory, and the scene as written and as buffers. Not counted:
-// the list of pixels that method auto traces again in double (4 bytes each, a few per cent of
-// the image in the stress scenes, all of it only in a scene made to defeat float).
+// the list of pixels that method auto traces again in double (4 bytes for each pixel float
+// leaves uncertain: at most 4 bytes a pixel, in a scene made to defeat float).
 std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format);
 
 // This machine's physical memory: the default limit, since a render beyond it could only swap
