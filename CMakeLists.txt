@@ -130,6 +130,21 @@ else()
   target_sources(raytrace PRIVATE host/preview/preview_unavailable.cpp)
 endif()
 
+# Kernel variants for raytrace-kernel-variants: one loop, the data in different buffers.
+foreach(variant storage uniform texel)
+  string(SUBSTRING ${variant} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${variant} 1 -1 rest)
+  rt_add_kernel(variant${first}${rest}Spv variants/${variant}.comp)
+  rt_add_kernel(variant${first}${rest}SpecSpv variants/${variant}.comp SPEC_COUNT)
+endforeach()
+rt_add_kernel(variantStorageBroadcastSpv variants/storage_broadcast.comp)
+add_executable(raytrace-kernel-variants bench/kernel_variants.cpp ${RT_KERNEL_HEADERS})
+target_include_directories(raytrace-kernel-variants PRIVATE ${RT_GENERATED_DIR})
+target_link_libraries(raytrace-kernel-variants PRIVATE raytracer CLI11::CLI11 Vulkan::Headers)
+target_compile_definitions(raytrace-kernel-variants PRIVATE VULKAN_HPP_NO_CONSTRUCTORS VULKAN_HPP_NO_SMART_HANDLE)
+target_precompile_headers(raytrace-kernel-variants PRIVATE host/vulkan/raii.h)
+
 add_executable(raytrace-accuracy bench/raytrace_accuracy.cpp)
 target_link_libraries(raytrace-accuracy PRIVATE raytracer CLI11::CLI11)
 
