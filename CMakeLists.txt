@@ -80,6 +80,8 @@ add_library(raytracer STATIC
   host/scene/scene_file.cpp
   host/scene/sections.cpp
   host/scene/prepare.cpp
+  host/scene/acceleration.cpp
+  host/accel/bvh.cpp
   host/scene/random_scene.cpp
   host/scene/scene_text.cpp
   host/image/atomic_file.cpp

@@ -4,6 +4,7 @@
 
 #include "image/image.h"
 #include "method.h"
+#include "scene/prepare.h"
 #include "scene/scene.h"
 
 #include <memory>
@@ -16,6 +17,7 @@ namespace rt {
 // What to render, beyond the scene: everything a user can choose per image.
 struct RenderSettings {
     Method method = Method::seed;
+    Accel accel = Accel::automatic;
 };
 
 // What one render did. Milliseconds of each phase (0 for a phase a backend does not have),

@@ -93,59 +93,92 @@ bool sphereRoots(RayR ray, SPHERE_T s, out RootsR roots) {
     return true;
 }
 
-// The nearest sphere at t > 0. The sphere the ray leaves is not met again, unless the ray left
-// it from inside: then only its far root counts. Ties go to the lowest index. In doubt when
-// another candidate (a grazing one, a root near 0) could be nearer within the margins.
+// One sphere as a candidate for the nearest hit. The sphere the ray leaves is not met again,
+// unless the ray left it from inside: then only its far root counts. An equal hit goes to the
+// sphere first in the file. Candidates other than the nearest (and grazing ones) leave in
+// nearestOther how near they could be; a root near 0 may lie on either side of the origin.
+void considerHit(RayR ray, int i, SPHERE_T s, int leaving, bool leavingInside, inout HitR hit,
+                 inout uint hitOrder, inout REAL nearestOther, inout bool doubt) {
+    if (i == leaving && !leavingInside) return;
+    RootsR roots;
+    if (!sphereRoots(ray, s, roots)) return;
+    precise REAL margin = ERROR_MARGIN * roots.tError;
+    const bool inside = i == leaving || roots.tNear <= REAL(0);
+    const REAL t = inside ? roots.tFar : roots.tNear;
+    if (t + margin <= REAL(0)) return;  // certainly behind the origin
+    if (t <= margin || (i != leaving && abs(roots.tNear) <= margin)) doubt = true;
+    if (roots.grazing) nearestOther = min(nearestOther, t - margin);
+    if (!roots.hit || t <= REAL(0)) return;
+    if (hit.sphere < 0 || t < hit.t || (t == hit.t && s.order < hitOrder)) {
+        if (hit.sphere >= 0) nearestOther = min(nearestOther, hit.t - ERROR_MARGIN * hit.tError);
+        hit = HitR(i, t, roots.tError, inside);
+        hitOrder = s.order;
+    } else {
+        nearestOther = min(nearestOther, t - margin);
+    }
+}
+
+// How far beyond a box a sphere the ray must meet may lie: the growth of the ray's own error
+// bound along the scene (the boxes already hold what rounding does to the spheres).
+float rayMargin(RayR ray) {
+    return float(ERROR_MARGIN * (ray.originError + REAL(push.sceneExtent) * ray.dirError));
+}
+
+// The nearest sphere at t > 0, and whether another could be nearer within the margins. Every
+// sphere whose box the ray's line meets ahead is a candidate: the doubt depends on them all.
 // (Out parameters, not a return value: glslang 12 crashes tracing `precise` back through it.)
 void closestHit(RayR ray, int leaving, bool leavingInside, out HitR hit, out bool doubt) {
     doubt = false;
     hit = HitR(-1, REAL(0), REAL(0), false);
+    uint hitOrder = 0u;
     REAL nearestOther = REAL_MAX;  // the least t - margin of every other candidate
-    for (uint i = 0u; i < push.sphereCount; ++i) {
-        if (int(i) == leaving && !leavingInside) continue;
-        RootsR roots;
-        if (!sphereRoots(ray, spheres[i], roots)) continue;
-        precise REAL margin = ERROR_MARGIN * roots.tError;
-        const bool inside = int(i) == leaving || roots.tNear <= REAL(0);
-        const REAL t = inside ? roots.tFar : roots.tNear;
-        if (t + margin <= REAL(0)) continue;  // certainly behind the origin
-        // Near 0, a root may lie on either side of the origin.
-        if (t <= margin || (int(i) != leaving && abs(roots.tNear) <= margin)) doubt = true;
-        if (roots.grazing) nearestOther = min(nearestOther, t - margin);
-        if (!roots.hit || t <= REAL(0)) continue;
-        if (hit.sphere < 0 || t < hit.t) {
-            if (hit.sphere >= 0) nearestOther = min(nearestOther, hit.t - ERROR_MARGIN * hit.tError);
-            hit = HitR(int(i), t, roots.tError, inside);
-        } else {
-            nearestOther = min(nearestOther, t - margin);
-        }
-    }
+    const float margin = rayMargin(ray);
+    const vec3 origin = vec3(ray.origin), inverseDir = safeInverse(vec3(ray.dir));
+    uint node = 0u, first, count;
+    while (spend() && nextLeaf(node, origin, inverseDir, -margin, 3.402823466e38, margin, first, count))
+        for (uint k = first; spend() && k < first + count; ++k)
+            considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, hit, hitOrder,
+                        nearestOther, doubt);
     precise REAL reach = hit.sphere < 0 ? REAL_MAX : hit.t + ERROR_MARGIN * hit.tError;
     if (nearestOther < reach) doubt = true;
 }
 
 // Any surface between the point and the light. The sphere the point lies on is left through
 // its outside (the light is on the outer side of the normal), so it cannot be met again.
-// In doubt when a surface blocks only within the margins, or could block.
+// A blocker clear of the margins settles it; otherwise a blocker within them, or one that could
+// be, leaves the answer in doubt (whatever order the spheres come in).
 bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leaving, out bool doubt) {
     doubt = false;
-    for (uint i = 0u; i < push.sphereCount; ++i) {
-        if (int(i) == leaving) continue;
-        RootsR roots;
-        if (!sphereRoots(shadowRay, spheres[i], roots)) continue;
-        precise REAL margin = ERROR_MARGIN * (roots.tError + distanceError);
-        const bool nearRoot = (roots.tNear > REAL(0) && roots.tNear < lightDistance);
-        const bool farRoot = (roots.tFar > REAL(0) && roots.tFar < lightDistance);
-        const bool close = roots.grazing || abs(roots.tNear) <= margin ||
-                           abs(roots.tFar) <= margin || abs(roots.tNear - lightDistance) <= margin ||
-                           abs(roots.tFar - lightDistance) <= margin;
-        if (roots.hit && (nearRoot || farRoot)) {
-            doubt = close;
-            return true;
+    bool blocked = false;
+    const float margin = rayMargin(shadowRay);
+    const vec3 origin = vec3(shadowRay.origin), inverseDir = safeInverse(vec3(shadowRay.dir));
+    uint node = 0u, first, count;
+    while (spend() && nextLeaf(node, origin, inverseDir, -margin, float(lightDistance) + margin,
+                               margin, first, count)) {
+        for (uint k = first; spend() && k < first + count; ++k) {
+            if (int(k) == leaving) continue;
+            RootsR roots;
+            if (!sphereRoots(shadowRay, sphereAt(k), roots)) continue;
+            precise REAL rootMargin = ERROR_MARGIN * (roots.tError + distanceError);
+            const bool nearRoot = (roots.tNear > REAL(0) && roots.tNear < lightDistance);
+            const bool farRoot = (roots.tFar > REAL(0) && roots.tFar < lightDistance);
+            const bool close = roots.grazing || abs(roots.tNear) <= rootMargin ||
+                               abs(roots.tFar) <= rootMargin ||
+                               abs(roots.tNear - lightDistance) <= rootMargin ||
+                               abs(roots.tFar - lightDistance) <= rootMargin;
+            if (roots.hit && (nearRoot || farRoot)) {
+                if (!close) {
+                    doubt = false;
+                    return true;
+                }
+                blocked = true;
+                doubt = true;
+            } else if (close && roots.tFar > -rootMargin && roots.tNear < lightDistance + rootMargin) {
+                doubt = true;
+            }
         }
-        if (close && roots.tFar > -margin && roots.tNear < lightDistance + margin) doubt = true;
     }
-    return false;
+    return blocked;
 }
 
 // The largest channel of a colour.
@@ -154,12 +187,12 @@ REAL maxChannel(VEC3 c) { return max(max(abs(c.r), abs(c.g)), abs(c.b)); }
 // Lambert light from every unshadowed light at the hit, scaled by what the path kept so far.
 // What rounding could change of it goes into colourError; a shadow in doubt makes the pixel
 // uncertain when the light could change it by a step.
-VEC3 lightAt(VEC3 point, REAL pointError, VEC3 n, REAL nError, int sphere, MATERIAL_T m, REAL coef,
-             inout REAL colourError, inout bool uncertain) {
+VEC3 directLight(VEC3 point, REAL pointError, VEC3 n, REAL nError, int sphere, MATERIAL_T m,
+                 REAL coef, inout REAL colourError, inout bool uncertain) {
     const REAL u = REAL_ROUNDOFF;
     precise VEC3 colour = VEC3(REAL(0));
-    for (uint j = 0u; j < push.lightCount; ++j) {
-        const LIGHT_T light = lights[j];
+    for (uint j = 0u; spend() && j < LIGHT_COUNT; ++j) {
+        const LIGHT_T light = lightAt(j);
         precise VEC3 toLight = light.position - point;
         if (dotR(n, toLight) <= REAL(0)) continue;
         precise REAL lightDistance = sqrt(dotR(toLight, toLight));
@@ -188,7 +221,7 @@ uint byteOf(REAL c) {
 
 // True when nothing later bounces can add (at most `remaining`) changes any channel's byte.
 bool settled(VEC3 colour, VEC3 remaining) {
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; spend() && c < 3; ++c) {
         precise REAL upper = colour[c] + remaining[c];
         if (byteOf(colour[c]) != byteOf(upper)) return false;
     }
@@ -208,7 +241,7 @@ VEC3 traceReference(vec2 position, out uint flags) {
     bool uncertain = false;
     precise REAL colourError = REAL(0);
     uint bounce;
-    for (bounce = 0u; bounce < push.maxBounces; ++bounce) {
+    for (bounce = 0u; spend() && bounce < push.maxBounces; ++bounce) {
         HitR hit;
         bool doubt;
         closestHit(ray, leaving, leavingInside, hit, doubt);
@@ -217,14 +250,15 @@ VEC3 traceReference(vec2 position, out uint flags) {
             uncertain = true;
         if (hit.sphere < 0) break;
 
-        const SPHERE_T s = spheres[hit.sphere];
+        const SPHERE_T s = sphereAt(uint(hit.sphere));
         precise VEC3 point = ray.origin + hit.t * ray.dir;
         precise VEC3 n = normalizeR(point - s.center);
         precise REAL pointError = hit.tError + u * sizeR(point);
         precise REAL nError = (pointError + u * (sizeR(point) + sizeR(s.center))) / s.radius +
                               REAL(2) * u;
-        const MATERIAL_T m = materials[s.materialId];
-        colour += lightAt(point, pointError, n, nError, hit.sphere, m, coef, colourError, uncertain);
+        const MATERIAL_T m = materialAt(s.materialId);
+        colour += directLight(point, pointError, n, nError, hit.sphere, m, coef, colourError,
+                              uncertain);
 
         coef *= m.reflection;
         if (coef <= REAL(0) || settled(colour, coef * VEC3(push.remainingBound))) break;
@@ -236,6 +270,7 @@ VEC3 traceReference(vec2 position, out uint flags) {
         leavingInside = hit.inside;
     }
     flags = bounce == push.maxBounces ? RT_FLAG_BOUNCE_CAP : 0u;
+    if (outOfBudget()) flags = RT_FLAG_LOOP_LIMIT;
     if (uncertain || ERROR_MARGIN * colourError * REAL(255) >= REAL(1)) flags |= RT_FLAG_UNCERTAIN;
     return colour;
 }

@@ -1,15 +1,85 @@
-// The scene as the host prepared it (host/scene/prepare.h), bound as storage buffers, in the
-// kernel's precision (shaders/real.glsl).
+// The scene as the host prepared it (host/scene/prepare.h), in the kernel's precision
+// (shaders/real.glsl). Spheres, materials, lights and BVH nodes come through uniform texel
+// buffers that hold shaders/layout.h's structs byte for byte; the functions below read one
+// struct back from its texels. The counts are specialisation constants.
 #ifndef RT_SCENE_BUFFERS_GLSL
 #define RT_SCENE_BUFFERS_GLSL
 
-layout(std430, binding = RT_BINDING_SPHERES) readonly buffer Spheres { SPHERE_T spheres[]; };
-layout(std430, binding = RT_BINDING_MATERIALS) readonly buffer Materials { MATERIAL_T materials[]; };
-layout(std430, binding = RT_BINDING_LIGHTS) readonly buffer Lights { LIGHT_T lights[]; };
+layout(constant_id = RT_SPEC_SPHERE_COUNT) const uint SPHERE_COUNT = 1u;
+layout(constant_id = RT_SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
+layout(constant_id = RT_SPEC_NODE_COUNT) const uint NODE_COUNT = 0u;
+
 layout(std430, binding = RT_BINDING_PIXELS) writeonly buffer Pixels { uint pixels[]; };
 #ifdef RT_PIXEL_LIST
 layout(std430, binding = RT_BINDING_PIXEL_LIST) readonly buffer PixelList { uint pixelList[]; };
 #endif
 layout(push_constant) uniform Push { PushConstants push; };
+layout(binding = RT_BINDING_NODES) uniform samplerBuffer nodeTexels;
+
+#ifdef RT_FLOAT64
+layout(binding = RT_BINDING_SPHERES) uniform usamplerBuffer sphereTexels;
+layout(binding = RT_BINDING_MATERIALS) uniform usamplerBuffer materialTexels;
+layout(binding = RT_BINDING_LIGHTS) uniform usamplerBuffer lightTexels;
+
+// A double is two 32-bit halves, low first, as the host wrote it.
+dvec2 doublesOf(uvec4 t) { return dvec2(packDouble2x32(t.xy), packDouble2x32(t.zw)); }
+
+GpuSphereF64 sphereAt(uint i) {
+    const dvec2 xy = doublesOf(texelFetch(sphereTexels, int(4u * i)));
+    const dvec2 zr = doublesOf(texelFetch(sphereTexels, int(4u * i + 1u)));
+    const uvec4 ids = texelFetch(sphereTexels, int(4u * i + 2u));
+    return GpuSphereF64(dvec3(xy, zr.x), zr.y, ids.x, ids.y, 0u, 0u, 0u, 0u, 0u, 0u);
+}
+
+GpuMaterialF64 materialAt(uint i) {
+    const dvec2 rg = doublesOf(texelFetch(materialTexels, int(2u * i)));
+    const dvec2 bReflection = doublesOf(texelFetch(materialTexels, int(2u * i + 1u)));
+    return GpuMaterialF64(dvec3(rg, bReflection.x), bReflection.y);
+}
+
+GpuLightF64 lightAt(uint i) {
+    const dvec2 xy = doublesOf(texelFetch(lightTexels, int(4u * i)));
+    const dvec2 z = doublesOf(texelFetch(lightTexels, int(4u * i + 1u)));
+    const dvec2 rg = doublesOf(texelFetch(lightTexels, int(4u * i + 2u)));
+    const dvec2 b = doublesOf(texelFetch(lightTexels, int(4u * i + 3u)));
+    return GpuLightF64(dvec3(xy, z.x), 0.0lf, dvec3(rg, b.x), 0.0lf);
+}
+#else
+layout(binding = RT_BINDING_SPHERES) uniform samplerBuffer sphereTexels;
+layout(binding = RT_BINDING_MATERIALS) uniform samplerBuffer materialTexels;
+layout(binding = RT_BINDING_LIGHTS) uniform samplerBuffer lightTexels;
+
+GpuSphere sphereAt(uint i) {
+    const vec4 geometry = texelFetch(sphereTexels, int(2u * i));
+    const uvec4 ids = floatBitsToUint(texelFetch(sphereTexels, int(2u * i + 1u)));
+    return GpuSphere(geometry.xyz, geometry.w, ids.x, ids.y, 0u, 0u);
+}
+
+GpuMaterial materialAt(uint i) {
+    const vec4 m = texelFetch(materialTexels, int(i));
+    return GpuMaterial(m.rgb, m.a);
+}
+
+GpuLight lightAt(uint i) {
+    return GpuLight(texelFetch(lightTexels, int(2u * i)).xyz, 0.0,
+                    texelFetch(lightTexels, int(2u * i + 1u)).rgb, 0.0);
+}
+#endif
+
+GpuNode nodeAt(uint i) {
+    const vec4 lo = texelFetch(nodeTexels, int(2u * i));
+    const vec4 hi = texelFetch(nodeTexels, int(2u * i + 1u));
+    return GpuNode(lo.xyz, floatBitsToUint(lo.w), hi.xyz, floatBitsToUint(hi.w));
+}
+
+// Where a ray (origin, 1 / direction) enters and leaves a node's box grown by `margin`; it
+// misses when entry > exit. Directions have no zero component (the host and the kernels
+// replace one by a tiny value), so no 0 * infinity appears.
+vec2 boxSpan(GpuNode node, vec3 origin, vec3 inverseDir, float margin) {
+    const vec3 a = (node.lo - vec3(margin) - origin) * inverseDir;
+    const vec3 b = (node.hi + vec3(margin) - origin) * inverseDir;
+    const vec3 near = min(a, b), far = max(a, b);
+    return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
+}
 
 #endif

@@ -15,37 +15,60 @@ float dotSeed(vec3 a, vec3 b) {
     return d;
 }
 
-// Naive discriminant; keeps a root only beyond 0.1 and nearer than t, which it then lowers.
-bool hitSphere(Ray r, GpuSphere s, inout float t) {
+#define SEED_NO_HIT 3.402823466e38
+
+// The root the tutorial's hitSphere keeps, naive discriminant and all: t0 if it lies beyond
+// 0.1, else t1 if that does; its `t0 < t` test is the caller's. (An out parameter, not a
+// return value: glslang 12 crashes tracing `precise` back through a returned root.)
+void seedRoot(Ray r, GpuSphere s, out float root) {
     precise vec3 dist = s.center - r.start;
     precise float B = dotSeed(r.dir, dist);
     precise float D = B * B - dotSeed(dist, dist) + s.radius * s.radius;
-    if (D < 0.0) return false;
+    root = SEED_NO_HIT;
+    if (D < 0.0) return;
     precise float t0 = B - sqrt(D);
     precise float t1 = B + sqrt(D);
-    bool hit = false;
-    if (t0 > 0.1 && t0 < t) {
-        t = t0;
-        hit = true;
-    }
-    if (t1 > 0.1 && t1 < t) {
-        t = t1;
-        hit = true;
-    }
-    return hit;
+    if (t0 > 0.1) root = t0;
+    else if (t1 > 0.1) root = t1;
 }
 
-// The last sphere that lowers t is the closest; -1 when none is hit before t.
-int closestSphere(Ray r, inout float t) {
-    int closest = -1;
-    for (uint i = 0u; i < push.sphereCount; ++i)
-        if (hitSphere(r, spheres[i], t)) closest = int(i);
-    return closest;
+// The tutorial's hitSphere: the root, if nearer than t, which it then lowers.
+bool hitSphere(Ray r, GpuSphere s, inout float t) {
+    float root;
+    seedRoot(r, s, root);
+    if (!(root < t)) return false;
+    t = root;
+    return true;
+}
+
+// The sphere that lowers t the most; -1 when none is hit before t. (Out parameters: glslang 12
+// crashes tracing `precise` back through a return value here.) As the tutorial's loop in
+// file order, an equal hit goes to the sphere first in the file.
+void closestSphere(Ray r, inout float t, out int closest) {
+    closest = -1;
+    uint closestOrder = 0u;
+    const vec3 inverseDir = safeInverse(r.dir);
+    uint node = 0u, first, count;
+    while (spend() && nextLeaf(node, r.start, inverseDir, 0.1, t, 0.0, first, count)) {
+        for (uint k = first; spend() && k < first + count; ++k) {
+            const GpuSphere s = sphereAt(k);
+            float root;
+            seedRoot(r, s, root);
+            if (root < t || (root == t && closest >= 0 && s.order < closestOrder)) {
+                t = root;
+                closest = int(k);
+                closestOrder = s.order;
+            }
+        }
+    }
 }
 
 bool inShadow(Ray lightRay, float t) {
-    for (uint i = 0u; i < push.sphereCount; ++i)
-        if (hitSphere(lightRay, spheres[i], t)) return true;
+    const vec3 inverseDir = safeInverse(lightRay.dir);
+    uint node = 0u, first, count;
+    while (spend() && nextLeaf(node, lightRay.start, inverseDir, 0.1, t, 0.0, first, count))
+        for (uint k = first; spend() && k < first + count; ++k)
+            if (hitSphere(lightRay, sphereAt(k), t)) return true;
     return false;
 }
 
@@ -57,19 +80,21 @@ vec3 traceSeed(vec2 pixel) {
     Ray viewRay = Ray(vec3(pixel, -1000.0), vec3(0.0, 0.0, 1.0));
     do {
         precise float t = 2000.0;
-        const int currentSphere = closestSphere(viewRay, t);
+        int currentSphere;
+        closestSphere(viewRay, t, currentSphere);
         if (currentSphere == -1) break;
 
         precise vec3 newStart = viewRay.start + t * viewRay.dir;
-        precise vec3 n = newStart - spheres[currentSphere].center;
+        const GpuSphere hit = sphereAt(uint(currentSphere));
+        precise vec3 n = newStart - hit.center;
         precise float temp = dotSeed(n, n);
         if (temp == 0.0) break;
         temp = 1.0 / sqrt(temp);
         n = temp * n;
 
-        const GpuMaterial currentMat = materials[spheres[currentSphere].materialId];
-        for (uint j = 0u; j < push.lightCount; ++j) {
-            const GpuLight current = lights[j];
+        const GpuMaterial currentMat = materialAt(hit.materialId);
+        for (uint j = 0u; spend() && j < LIGHT_COUNT; ++j) {
+            const GpuLight current = lightAt(j);
             precise vec3 dist = current.position - newStart;
             if (dotSeed(n, dist) <= 0.0) continue;
             precise float tLight = sqrt(dotSeed(dist, dist));
@@ -86,7 +111,7 @@ vec3 traceSeed(vec2 pixel) {
         viewRay.start = newStart;
         viewRay.dir = viewRay.dir - reflet * n;
         level++;
-    } while (coef > 0.0 && level < 10);
+    } while (spend() && coef > 0.0 && level < 10);
     return colour;
 }
 

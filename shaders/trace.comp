@@ -10,6 +10,8 @@
 layout(local_size_x = RT_WORKGROUP_SIZE_X, local_size_y = RT_WORKGROUP_SIZE_Y) in;
 
 #include "scene_buffers.glsl"
+#include "loop_budget.glsl"
+#include "traversal.glsl"
 
 #if defined(RT_METHOD_SEED)
 #include "seed.glsl"
@@ -33,7 +35,8 @@ uint packPixel(VEC3 colour, uint flags) {
 
 uint tracePixel(vec2 position) {
 #if defined(RT_METHOD_SEED)
-    return packPixel(traceSeed(position), 0u);
+    const vec3 colour = traceSeed(position);
+    return packPixel(colour, outOfBudget() ? RT_FLAG_LOOP_LIMIT : 0u);
 #else
     uint flags;
     const VEC3 colour = traceReference(position, flags);
@@ -53,5 +56,6 @@ void main() {
 #else
     const uvec2 pixel = uvec2(push.tileOriginX, push.tileOriginY) + local;
 #endif
+    loopBudget = push.loopBudget;
     pixels[index] = tracePixel(vec2(pixel));
 }

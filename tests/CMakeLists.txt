@@ -4,7 +4,9 @@ include(GoogleTest)
 add_executable(raytrace_tests
   support.cpp
   accuracy_test.cpp
+  acceleration_test.cpp
   atomic_file_test.cpp
+  bvh_test.cpp
   xvfb.cpp
   cli_test.cpp
   cli_faults_test.cpp

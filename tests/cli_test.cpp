@@ -70,8 +70,10 @@ TEST(Cli, StatsPrintEveryPhaseAndTheJsonHoldsTheSameKeys) {
     const auto stats = nlohmann::json::parse(test::readText(json));
     EXPECT_EQ(stats["backend"], "gpu");
     EXPECT_EQ(stats["method"], "auto");
-    ASSERT_EQ(stats["notes"].size(), 1u);  // what auto chose: float, double for some pixels
-    EXPECT_TRUE(std::string(stats["notes"][0]).starts_with("auto: float for "));
+    // What the render chose: no BVH for 3 spheres; float, and double for some pixels.
+    ASSERT_EQ(stats["notes"].size(), 2u);
+    EXPECT_EQ(stats["notes"][0], "accel: none, every ray tests all 3 spheres");
+    EXPECT_TRUE(std::string(stats["notes"][1]).starts_with("auto: float for "));
     EXPECT_EQ(stats["width"], 640);
     EXPECT_EQ(stats["height"], 480);
     EXPECT_EQ(stats["spheres"], 3);

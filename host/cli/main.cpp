@@ -8,6 +8,7 @@
 #include "method.h"
 #include "preview/preview.h"
 #include "render_memory.h"
+#include "scene/acceleration.h"
 #include "scene/parse.h"
 #include "timer.h"
 #include "vulkan/devices.h"
@@ -26,6 +27,7 @@ struct Options {
     std::string output;
     BackendOptions backend;
     std::string method = "auto";
+    Accel accel = Accel::automatic;
     bool listDevices = false;
     bool stats = false;
     std::string statsJson;
@@ -51,7 +53,7 @@ void runPreviewOf(const Options& options) {
     imageFormatFor(saveAs);  // an unknown extension is refused now, not at the first S
     runPreview({.scene = options.scene,
                 .saveAs = saveAs,
-                .settings = {.method = methodFromName(options.method)},
+                .settings = {.method = methodFromName(options.method), .accel = options.accel},
                 .backend = options.backend,
                 .frames = options.frames});
 }
@@ -87,7 +89,8 @@ int run(const Options& options) {
     const std::unique_ptr<Backend> backend = makeBackend(options.backend);
     stats.setup = setupTimer.milliseconds();
 
-    const Image image = backend->render(scene, {.method = method}, stats.report);
+    const Image image =
+        backend->render(scene, {.method = method, .accel = options.accel}, stats.report);
 
     const Timer writeTimer;
     writeImage(image, format, file);
@@ -128,6 +131,12 @@ int main(int argc, char** argv) {
         ->transform(CLI::CheckedTransformer(backends));
     app.add_option("--method", options.method, "how to trace: " + methodNames())
         ->capture_default_str();
+    const std::map<std::string, Accel> accels{
+        {"auto", Accel::automatic}, {"none", Accel::none}, {"bvh", Accel::bvh}};
+    app.add_option("--accel", options.accel,
+                   "auto (a BVH from " + std::to_string(bvhCrossover) +
+                       " spheres on), none (test every sphere) or bvh; the image is the same")
+        ->transform(CLI::CheckedTransformer(accels));
     app.add_option("--device", options.backend.device,
                    "GPU to use: an index or part of a name from --list-devices");
     app.add_flag("--list-devices", options.listDevices, "list the Vulkan devices and exit");

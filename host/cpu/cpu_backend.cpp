@@ -1,9 +1,8 @@
 #include "cpu/cpu_backend.h"
 
-#include "cpu/pixel.h"
-#include "cpu/reference.h"
-#include "cpu/seed.h"
+#include "cpu/trace_pixel.h"
 #include "method_report.h"
+#include "scene/acceleration.h"
 #include "scene/prepare.h"
 #include "timer.h"
 
@@ -43,15 +42,19 @@ public:
         PixelCounts counts;
         switch (settings.method) {
         case Method::seed: {
-            const SceneBuffers buffers = prepareSeed(scene);
-            renderRows(image, threads_, [&](int x, int y) {
-                return cpu::toRgb8(cpu::traceSeed(buffers, pixelCentre(x, y)));
-            });
+            const SceneBuffers buffers = prepareSeed(scene, settings.accel);
+            report.notes.push_back(describeAcceleration(buffers));
+            renderRows(image, threads_,
+                       [&](int x, int y) { return cpu::seedPixel(buffers, pixelCentre(x, y)); });
             break;
         }
-        case Method::robust: renderReference<float>(scene, image, counts); break;
-        case Method::float64: renderReference<double>(scene, image, counts); break;
-        case Method::automatic: renderAutomatic(scene, image, counts); break;
+        case Method::robust:
+            renderReference<float>(scene, settings.accel, image, counts, report);
+            break;
+        case Method::float64:
+            renderReference<double>(scene, settings.accel, image, counts, report);
+            break;
+        case Method::automatic: renderAutomatic(scene, settings.accel, image, counts, report); break;
         }
         report.renderMs = timer.milliseconds();
         describeCounts(settings.method, counts, image, report);
@@ -66,35 +69,23 @@ public:
 
 private:
     template <class Real>
-    void renderReference(const Scene& scene, Image& image, PixelCounts& counts) {
-        const SceneBuffersOf<Real> buffers = prepareReference<Real>(scene);
+    void renderReference(const Scene& scene, Accel accel, Image& image, PixelCounts& counts,
+                         RenderReport& report) {
+        const SceneBuffersOf<Real> buffers = prepareReference<Real>(scene, accel);
+        report.notes.push_back(describeAcceleration(buffers));
         renderRows(image, threads_, [&](int x, int y) {
-            unsigned flags = 0;
-            const Rgb8 pixel = cpu::toRgb8(
-                cpu::Reference<Real>::traceReference(buffers, pixelCentre(x, y), flags));
-            counts.add(flags);
-            return pixel;
+            return cpu::referencePixel(buffers, pixelCentre(x, y), counts);
         });
     }
 
     // Float first; the pixels it flags as uncertain again in double.
-    void renderAutomatic(const Scene& scene, Image& image, PixelCounts& counts) {
-        const SceneBuffers buffers = prepareReference<float>(scene);
-        const SceneBuffers64 buffers64 = prepareReference<double>(scene);
+    void renderAutomatic(const Scene& scene, Accel accel, Image& image, PixelCounts& counts,
+                         RenderReport& report) {
+        const SceneBuffers buffers = prepareReference<float>(scene, accel);
+        const SceneBuffers64 buffers64 = prepareReference<double>(scene, accel);
+        report.notes.push_back(describeAcceleration(buffers));
         renderRows(image, threads_, [&](int x, int y) {
-            unsigned flags = 0;
-            const glm::vec2 position = pixelCentre(x, y);
-            const Rgb8 pixel =
-                cpu::toRgb8(cpu::Reference<float>::traceReference(buffers, position, flags));
-            if (!(flags & RT_FLAG_UNCERTAIN)) {
-                counts.add(flags);
-                return pixel;
-            }
-            unsigned flags64 = 0;
-            const Rgb8 exact =
-                cpu::toRgb8(cpu::Reference<double>::traceReference(buffers64, position, flags64));
-            counts.addRetraced(flags64);
-            return exact;
+            return cpu::automaticPixel(buffers, buffers64, pixelCentre(x, y), counts);
         });
     }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "layout.h"
+#include "cpu/traversal.h"
 #include "scene/prepare.h"
 
 #include <glm/vec2.hpp>
@@ -87,30 +88,47 @@ struct Reference {
         return true;
     }
 
+    static void considerHit(const RayR& ray, int i, const Sphere& s, int leaving,
+                            bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
+                            Real& nearestOther, bool& doubt) {
+        if (i == leaving && !leavingInside) return;
+        RootsR roots;
+        if (!sphereRoots(ray, s, roots)) return;
+        const Real margin = errorMargin * roots.tError;
+        const bool inside = i == leaving || roots.tNear <= Real(0);
+        const Real t = inside ? roots.tFar : roots.tNear;
+        if (t + margin <= Real(0)) return;
+        if (t <= margin || (i != leaving && std::abs(roots.tNear) <= margin)) doubt = true;
+        if (roots.grazing) nearestOther = std::min(nearestOther, t - margin);
+        if (!roots.hit || t <= Real(0)) return;
+        if (hit.sphere < 0 || t < hit.t || (t == hit.t && s.order < hitOrder)) {
+            if (hit.sphere >= 0)
+                nearestOther = std::min(nearestOther, hit.t - errorMargin * hit.tError);
+            hit = HitR{i, t, roots.tError, inside};
+            hitOrder = s.order;
+        } else {
+            nearestOther = std::min(nearestOther, t - margin);
+        }
+    }
+
+    static float rayMargin(const Buffers& scene, const RayR& ray) {
+        return float(errorMargin * (ray.originError + Real(scene.sceneExtent) * ray.dirError));
+    }
+
     static void closestHit(const Buffers& scene, const RayR& ray, int leaving, bool leavingInside,
                            HitR& hit, bool& doubt) {
         doubt = false;
         hit = HitR{};
+        std::uint32_t hitOrder = 0;
         Real nearestOther = realMax;
-        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-            if (int(i) == leaving && !leavingInside) continue;
-            RootsR roots;
-            if (!sphereRoots(ray, scene.spheres[i], roots)) continue;
-            const Real margin = errorMargin * roots.tError;
-            const bool inside = int(i) == leaving || roots.tNear <= Real(0);
-            const Real t = inside ? roots.tFar : roots.tNear;
-            if (t + margin <= Real(0)) continue;
-            if (t <= margin || (int(i) != leaving && std::abs(roots.tNear) <= margin)) doubt = true;
-            if (roots.grazing) nearestOther = std::min(nearestOther, t - margin);
-            if (!roots.hit || t <= Real(0)) continue;
-            if (hit.sphere < 0 || t < hit.t) {
-                if (hit.sphere >= 0)
-                    nearestOther = std::min(nearestOther, hit.t - errorMargin * hit.tError);
-                hit = HitR{int(i), t, roots.tError, inside};
-            } else {
-                nearestOther = std::min(nearestOther, t - margin);
-            }
-        }
+        const float margin = rayMargin(scene, ray);
+        const glm::vec3 origin(ray.origin), inverseDir = safeInverse(glm::vec3(ray.dir));
+        std::uint32_t node = 0, first, count;
+        while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
+                        -margin, 3.402823466e38f, margin, first, count))
+            for (std::uint32_t k = first; k < first + count; ++k)
+                considerHit(ray, int(k), scene.spheres[k], leaving, leavingInside, hit, hitOrder,
+                            nearestOther, doubt);
         const Real reach = hit.sphere < 0 ? realMax : hit.t + errorMargin * hit.tError;
         if (nearestOther < reach) doubt = true;
     }
@@ -118,33 +136,46 @@ struct Reference {
     static bool occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
                          Real distanceError, int leaving, bool& doubt) {
         doubt = false;
-        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-            if (int(i) == leaving) continue;
-            RootsR roots;
-            if (!sphereRoots(shadowRay, scene.spheres[i], roots)) continue;
-            const Real margin = errorMargin * (roots.tError + distanceError);
-            const bool nearRoot = roots.tNear > Real(0) && roots.tNear < lightDistance;
-            const bool farRoot = roots.tFar > Real(0) && roots.tFar < lightDistance;
-            const bool close = roots.grazing || std::abs(roots.tNear) <= margin ||
-                               std::abs(roots.tFar) <= margin ||
-                               std::abs(roots.tNear - lightDistance) <= margin ||
-                               std::abs(roots.tFar - lightDistance) <= margin;
-            if (roots.hit && (nearRoot || farRoot)) {
-                doubt = close;
-                return true;
+        bool blocked = false;
+        const float margin = rayMargin(scene, shadowRay);
+        const glm::vec3 origin(shadowRay.origin), inverseDir = safeInverse(glm::vec3(shadowRay.dir));
+        std::uint32_t node = 0, first, count;
+        while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
+                        -margin, float(lightDistance) + margin, margin, first, count)) {
+            for (std::uint32_t k = first; k < first + count; ++k) {
+                if (int(k) == leaving) continue;
+                RootsR roots;
+                if (!sphereRoots(shadowRay, scene.spheres[k], roots)) continue;
+                const Real rootMargin = errorMargin * (roots.tError + distanceError);
+                const bool nearRoot = roots.tNear > Real(0) && roots.tNear < lightDistance;
+                const bool farRoot = roots.tFar > Real(0) && roots.tFar < lightDistance;
+                const bool close = roots.grazing || std::abs(roots.tNear) <= rootMargin ||
+                                   std::abs(roots.tFar) <= rootMargin ||
+                                   std::abs(roots.tNear - lightDistance) <= rootMargin ||
+                                   std::abs(roots.tFar - lightDistance) <= rootMargin;
+                if (roots.hit && (nearRoot || farRoot)) {
+                    if (!close) {
+                        doubt = false;
+                        return true;
+                    }
+                    blocked = true;
+                    doubt = true;
+                } else if (close && roots.tFar > -rootMargin &&
+                           roots.tNear < lightDistance + rootMargin) {
+                    doubt = true;
+                }
             }
-            if (close && roots.tFar > -margin && roots.tNear < lightDistance + margin) doubt = true;
         }
-        return false;
+        return blocked;
     }
 
     static Real maxChannel(Vec3 c) {
         return std::max(std::max(std::abs(c.r), std::abs(c.g)), std::abs(c.b));
     }
 
-    static Vec3 lightAt(const Buffers& scene, Vec3 point, Real pointError, Vec3 n, Real nError,
-                        int sphere, const Material& m, Real coef, Real& colourError,
-                        bool& uncertain) {
+    static Vec3 directLight(const Buffers& scene, Vec3 point, Real pointError, Vec3 n,
+                            Real nError, int sphere, const Material& m, Real coef,
+                            Real& colourError, bool& uncertain) {
         const Real u = roundoff;
         Vec3 colour(Real(0));
         for (const Light& light : scene.lights) {
@@ -208,8 +239,8 @@ struct Reference {
             const Real nError =
                 (pointError + u * (sizeR(point) + sizeR(s.center))) / s.radius + Real(2) * u;
             const Material& m = scene.materials[s.materialId];
-            colour += lightAt(scene, point, pointError, n, nError, hit.sphere, m, coef, colourError,
-                              uncertain);
+            colour += directLight(scene, point, pointError, n, nError, hit.sphere, m, coef,
+                                  colourError, uncertain);
 
             coef *= m.reflection;
             if (coef <= Real(0) || settled(colour, coef * Vec3(scene.remainingBound))) break;

@@ -1,40 +1,62 @@
 #include "cpu/seed.h"
 
+#include "cpu/traversal.h"
+
 #include <cmath>
 
 namespace rt::cpu {
 
 float dotSeed(glm::vec3 a, glm::vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-bool hitSphere(const Ray& r, const gpu::GpuSphere& s, float& t) {
+void seedRoot(const Ray& r, const gpu::GpuSphere& s, float& root) {
     const glm::vec3 dist = s.center - r.start;
     const float B = dotSeed(r.dir, dist);
     const float D = B * B - dotSeed(dist, dist) + s.radius * s.radius;
-    if (D < 0.0f) return false;
+    root = seedNoHit;
+    if (D < 0.0f) return;
     const float t0 = B - std::sqrt(D);
     const float t1 = B + std::sqrt(D);
-    bool hit = false;
-    if (t0 > 0.1f && t0 < t) {
-        t = t0;
-        hit = true;
-    }
-    if (t1 > 0.1f && t1 < t) {
-        t = t1;
-        hit = true;
-    }
-    return hit;
+    if (t0 > 0.1f)
+        root = t0;
+    else if (t1 > 0.1f)
+        root = t1;
 }
 
-int closestSphere(const SceneBuffers& scene, const Ray& r, float& t) {
-    int closest = -1;
-    for (std::size_t i = 0; i < scene.spheres.size(); ++i)
-        if (hitSphere(r, scene.spheres[i], t)) closest = int(i);
-    return closest;
+bool hitSphere(const Ray& r, const gpu::GpuSphere& s, float& t) {
+    float root;
+    seedRoot(r, s, root);
+    if (!(root < t)) return false;
+    t = root;
+    return true;
+}
+
+void closestSphere(const SceneBuffers& scene, const Ray& r, float& t, int& closest) {
+    closest = -1;
+    std::uint32_t closestOrder = 0;
+    const glm::vec3 inverseDir = safeInverse(r.dir);
+    std::uint32_t node = 0, first, count;
+    while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, r.start, inverseDir,
+                    0.1f, t, 0.0f, first, count)) {
+        for (std::uint32_t k = first; k < first + count; ++k) {
+            const gpu::GpuSphere& s = scene.spheres[k];
+            float root;
+            seedRoot(r, s, root);
+            if (root < t || (root == t && closest >= 0 && s.order < closestOrder)) {
+                t = root;
+                closest = int(k);
+                closestOrder = s.order;
+            }
+        }
+    }
 }
 
 bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t) {
-    for (const gpu::GpuSphere& s : scene.spheres)
-        if (hitSphere(lightRay, s, t)) return true;
+    const glm::vec3 inverseDir = safeInverse(lightRay.dir);
+    std::uint32_t node = 0, first, count;
+    while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, lightRay.start,
+                    inverseDir, 0.1f, t, 0.0f, first, count))
+        for (std::uint32_t k = first; k < first + count; ++k)
+            if (hitSphere(lightRay, scene.spheres[k], t)) return true;
     return false;
 }
 
@@ -45,18 +67,19 @@ glm::vec3 traceSeed(const SceneBuffers& scene, glm::vec2 pixel) {
     Ray viewRay{glm::vec3(pixel, -1000.0f), glm::vec3(0.0f, 0.0f, 1.0f)};
     do {
         float t = 2000.0f;
-        const int currentSphere = closestSphere(scene, viewRay, t);
+        int currentSphere;
+        closestSphere(scene, viewRay, t, currentSphere);
         if (currentSphere == -1) break;
 
         const glm::vec3 newStart = viewRay.start + t * viewRay.dir;
-        glm::vec3 n = newStart - scene.spheres[std::size_t(currentSphere)].center;
+        const gpu::GpuSphere& hit = scene.spheres[std::size_t(currentSphere)];
+        glm::vec3 n = newStart - hit.center;
         float temp = dotSeed(n, n);
         if (temp == 0.0f) break;
         temp = 1.0f / std::sqrt(temp);
         n = temp * n;
 
-        const gpu::GpuMaterial& currentMat =
-            scene.materials[scene.spheres[std::size_t(currentSphere)].materialId];
+        const gpu::GpuMaterial& currentMat = scene.materials[hit.materialId];
         for (const gpu::GpuLight& current : scene.lights) {
             const glm::vec3 dist = current.position - newStart;
             if (dotSeed(n, dist) <= 0.0f) continue;

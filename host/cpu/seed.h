@@ -15,9 +15,12 @@ struct Ray {
     glm::vec3 dir;
 };
 
+inline constexpr float seedNoHit = 3.402823466e38f;
+
 float dotSeed(glm::vec3 a, glm::vec3 b);
+void seedRoot(const Ray& r, const gpu::GpuSphere& s, float& root);
 bool hitSphere(const Ray& r, const gpu::GpuSphere& s, float& t);
-int closestSphere(const SceneBuffers& scene, const Ray& r, float& t);
+void closestSphere(const SceneBuffers& scene, const Ray& r, float& t, int& closest);
 bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t);
 glm::vec3 traceSeed(const SceneBuffers& scene, glm::vec2 pixel);
 

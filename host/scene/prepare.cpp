@@ -1,5 +1,7 @@
 #include "scene/prepare.h"
 
+#include "scene/acceleration.h"
+
 #include <glm/common.hpp>
 
 #include <algorithm>
@@ -8,18 +10,20 @@
 
 namespace rt {
 
-SceneBuffers prepareSeed(const Scene& scene) {
+SceneBuffers prepareSeed(const Scene& scene, Accel accel) {
     SceneBuffers buffers{.width = scene.width, .height = scene.height};
     for (const Sphere& s : scene.spheres)
         buffers.spheres.push_back({.center = glm::vec3(s.center),
                                    .radius = float(s.radius),
-                                   .materialId = s.materialId});
+                                   .materialId = s.materialId,
+                                   .order = std::uint32_t(buffers.spheres.size())});
     for (const Material& m : scene.materials)
         buffers.materials.push_back(
             {.diffuse = glm::vec3(m.diffuse), .reflection = float(m.reflection)});
     for (const Light& l : scene.lights)
         buffers.lights.push_back(
             {.position = glm::vec3(l.position), .intensity = glm::vec3(l.intensity)});
+    accelerate(buffers, AccelFor::seed, accel);
     return buffers;
 }
 
@@ -72,7 +76,7 @@ V rebase(const glm::dvec3& p, double plane) {
 }  // namespace
 
 template <class Real>
-SceneBuffersOf<Real> prepareReference(const Scene& scene) {
+SceneBuffersOf<Real> prepareReference(const Scene& scene, Accel accel) {
     using Vec = glm::vec<3, Real>;
     SceneBuffersOf<Real> buffers{.width = scene.width, .height = scene.height};
     buffers.startPlane = startPlane(scene);
@@ -81,16 +85,18 @@ SceneBuffersOf<Real> prepareReference(const Scene& scene) {
     for (const Sphere& s : scene.spheres)
         buffers.spheres.push_back({.center = rebase<Vec>(s.center, buffers.startPlane),
                                    .radius = Real(s.radius),
-                                   .materialId = s.materialId});
+                                   .materialId = s.materialId,
+                                   .order = std::uint32_t(buffers.spheres.size())});
     for (const Material& m : scene.materials)
         buffers.materials.push_back({.diffuse = Vec(m.diffuse), .reflection = Real(m.reflection)});
     for (const Light& l : scene.lights)
         buffers.lights.push_back({.position = rebase<Vec>(l.position, buffers.startPlane),
                                   .intensity = Vec(l.intensity)});
+    accelerate(buffers, std::is_same_v<Real, float> ? AccelFor::robust : AccelFor::float64, accel);
     return buffers;
 }
 
-template SceneBuffersOf<float> prepareReference<float>(const Scene&);
-template SceneBuffersOf<double> prepareReference<double>(const Scene&);
+template SceneBuffersOf<float> prepareReference<float>(const Scene&, Accel);
+template SceneBuffersOf<double> prepareReference<double>(const Scene&, Accel);
 
 }  // namespace rt

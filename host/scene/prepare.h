@@ -37,20 +37,30 @@ struct SceneBuffersOf {
     double startPlane = 0;
     glm::vec3 remainingBound{0.0f};
     unsigned maxBounces = 0;
+    // The BVH over `spheres` (which then hold the spheres in its leaf order), or nothing: every
+    // sphere is tested (host/scene/acceleration.h).
+    std::vector<gpu::GpuNode> nodes;
+    float sceneExtent = 0;  // the diagonal of the scene's bounds and of the start rectangle
 };
 
 using SceneBuffers = SceneBuffersOf<float>;
 using SceneBuffers64 = SceneBuffersOf<double>;
 
+enum class Accel {
+    automatic,  // a BVH when the scene has enough spheres for it to pay
+    none,       // test every sphere
+    bvh,
+};
+
 // The tutorial's data: every value rounded once from the double it was written as to the
 // float the tutorial stores, as its (float)atof() does.
-SceneBuffers prepareSeed(const Scene& scene);
+SceneBuffers prepareSeed(const Scene& scene, Accel accel = Accel::automatic);
 
 // The reference semantics' data in float or double. The scene is moved, in double, along z
 // so that the start plane, just in front of every sphere that a primary ray can meet, is at
 // z = 0: floats then hold small numbers however far the scene lies.
 template <class Real>
-SceneBuffersOf<Real> prepareReference(const Scene& scene);
+SceneBuffersOf<Real> prepareReference(const Scene& scene, Accel accel = Accel::automatic);
 
 // The z of the start plane, in the scene's coordinates: in front of the part of every sphere
 // that lies within the image's rectangle (primary rays start there and go along +z).

@@ -265,6 +265,7 @@ Context::Context(const ContextOptions& options)
       deviceIndex(chooseDevice(instance, options.device, surface)),
       physicalDevice(std::move(vk::raii::PhysicalDevices(instance)[deviceIndex])),
       info(describe(physicalDevice, deviceIndex)),
+      limits(physicalDevice.getProperties().limits),
       queueFamily(chooseQueueFamily(physicalDevice, surface)),
       device(createDevice(physicalDevice, queueFamily, info.float64, bool(*surface))),
       queue(device, queueFamily, 0) {}

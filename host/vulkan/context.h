@@ -33,6 +33,7 @@ public:
     std::uint32_t deviceIndex;
     vk::raii::PhysicalDevice physicalDevice;
     DeviceInfo info;
+    vk::PhysicalDeviceLimits limits;
     std::uint32_t queueFamily;
     vk::raii::Device device;
     vk::raii::Queue queue;

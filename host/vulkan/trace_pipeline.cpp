@@ -3,20 +3,26 @@
 #include "layout.h"
 
 #include <array>
+#include <cstddef>
 
 namespace rt::vulkan {
 
 namespace {
 
 vk::raii::DescriptorSetLayout createSetLayout(const Context& context) {
-    const std::array numbers{RT_BINDING_SPHERES, RT_BINDING_MATERIALS, RT_BINDING_LIGHTS,
-                             RT_BINDING_PIXELS, RT_BINDING_PIXEL_LIST};
-    std::array<vk::DescriptorSetLayoutBinding, numbers.size()> bindings;
+    using Type = vk::DescriptorType;
+    const std::array kinds{std::pair{RT_BINDING_SPHERES, Type::eUniformTexelBuffer},
+                           std::pair{RT_BINDING_MATERIALS, Type::eUniformTexelBuffer},
+                           std::pair{RT_BINDING_LIGHTS, Type::eUniformTexelBuffer},
+                           std::pair{RT_BINDING_NODES, Type::eUniformTexelBuffer},
+                           std::pair{RT_BINDING_PIXELS, Type::eStorageBuffer},
+                           std::pair{RT_BINDING_PIXEL_LIST, Type::eStorageBuffer}};
+    std::array<vk::DescriptorSetLayoutBinding, kinds.size()> bindings;
     for (std::size_t i = 0; i < bindings.size(); ++i)
-        bindings[i] = vk::DescriptorSetLayoutBinding{.binding = std::uint32_t(numbers[i]),
-                       .descriptorType = vk::DescriptorType::eStorageBuffer,
-                       .descriptorCount = 1,
-                       .stageFlags = vk::ShaderStageFlagBits::eCompute};
+        bindings[i] = vk::DescriptorSetLayoutBinding{.binding = std::uint32_t(kinds[i].first),
+                                                     .descriptorType = kinds[i].second,
+                                                     .descriptorCount = 1,
+                                                     .stageFlags = vk::ShaderStageFlagBits::eCompute};
     return vk::raii::DescriptorSetLayout(
         context.device, vk::DescriptorSetLayoutCreateInfo{
                             .bindingCount = std::uint32_t(bindings.size()),
@@ -47,22 +53,35 @@ vk::raii::ShaderModule createShader(const Context& context, std::span<const std:
 }
 
 vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::PipelineLayout& layout,
-                                  const vk::raii::ShaderModule& shader) {
+                                  const vk::raii::ShaderModule& shader, SceneCounts counts) {
+    const std::array entries{
+        vk::SpecializationMapEntry{.constantID = RT_SPEC_SPHERE_COUNT,
+                                   .offset = offsetof(SceneCounts, spheres), .size = 4},
+        vk::SpecializationMapEntry{.constantID = RT_SPEC_LIGHT_COUNT,
+                                   .offset = offsetof(SceneCounts, lights), .size = 4},
+        vk::SpecializationMapEntry{.constantID = RT_SPEC_NODE_COUNT,
+                                   .offset = offsetof(SceneCounts, nodes), .size = 4}};
+    const vk::SpecializationInfo specialisation{.mapEntryCount = std::uint32_t(entries.size()),
+                                                .pMapEntries = entries.data(),
+                                                .dataSize = sizeof counts,
+                                                .pData = &counts};
     return vk::raii::Pipeline(context.device, nullptr,
                               vk::ComputePipelineCreateInfo{
                                   .stage = {.stage = vk::ShaderStageFlagBits::eCompute,
                                             .module = *shader,
-                                            .pName = "main"},
+                                            .pName = "main",
+                                            .pSpecializationInfo = &specialisation},
                                   .layout = *layout,
                               });
 }
 
 }  // namespace
 
-TracePipeline::TracePipeline(const Context& context, std::span<const std::uint32_t> spirv)
+TracePipeline::TracePipeline(const Context& context, std::span<const std::uint32_t> spirv,
+                             SceneCounts counts)
     : setLayout(createSetLayout(context)),
       layout(createLayout(context, setLayout)),
       shader(createShader(context, spirv)),
-      pipeline(createPipeline(context, layout, shader)) {}
+      pipeline(createPipeline(context, layout, shader, counts)) {}
 
 }  // namespace rt::vulkan

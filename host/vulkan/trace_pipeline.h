@@ -1,5 +1,6 @@
-// The compute pipeline of one kernel: the scene's storage buffers at the bindings of
-// shaders/layout.h, push constants for the tile.
+// The compute pipeline of one kernel for one scene's counts: the scene's texel buffers, the
+// pixels and the pixel list at the bindings of shaders/layout.h, push constants for the tile,
+// the counts as specialisation constants.
 #pragma once
 
 #include "vulkan/context.h"
@@ -9,8 +10,14 @@
 
 namespace rt::vulkan {
 
+// The values of shaders/layout.h's RT_SPEC_... constants.
+struct SceneCounts {
+    std::uint32_t spheres = 0, lights = 0, nodes = 0;
+    friend auto operator<=>(const SceneCounts&, const SceneCounts&) = default;
+};
+
 struct TracePipeline {
-    TracePipeline(const Context& context, std::span<const std::uint32_t> spirv);
+    TracePipeline(const Context& context, std::span<const std::uint32_t> spirv, SceneCounts counts);
 
     vk::raii::DescriptorSetLayout setLayout;
     vk::raii::PipelineLayout layout;

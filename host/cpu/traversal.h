@@ -1,0 +1,57 @@
+// The twin of shaders/traversal.glsl: which spheres a ray must be tested against.
+#pragma once
+
+#include "layout.h"
+
+#include <glm/common.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <span>
+
+namespace rt::cpu {
+
+inline glm::vec3 safeInverse(glm::vec3 d) {
+    const auto component = [](float c) { return 1.0f / (c >= 0.0f ? std::max(c, 1e-20f) : std::min(c, -1e-20f)); };
+    return {component(d.x), component(d.y), component(d.z)};
+}
+
+inline glm::vec2 boxSpan(const gpu::GpuNode& node, glm::vec3 origin, glm::vec3 inverseDir,
+                         float margin) {
+    const glm::vec3 a = (node.lo - glm::vec3(margin) - origin) * inverseDir;
+    const glm::vec3 b = (node.hi + glm::vec3(margin) - origin) * inverseDir;
+    const glm::vec3 near = glm::min(a, b), far = glm::max(a, b);
+    return {std::max(std::max(near.x, near.y), near.z), std::min(std::min(far.x, far.y), far.z)};
+}
+
+inline bool nextLeaf(std::span<const gpu::GpuNode> nodes, std::uint32_t sphereCount,
+                     std::uint32_t& node, glm::vec3 origin, glm::vec3 inverseDir, float low,
+                     float high, float margin, std::uint32_t& first, std::uint32_t& count) {
+    if (nodes.empty()) {
+        first = 0;
+        count = sphereCount;
+        const bool more = node == 0;
+        node = 1;
+        return more;
+    }
+    while (node < nodes.size()) {
+        const gpu::GpuNode& n = nodes[node];
+        const glm::vec2 span = boxSpan(n, origin, inverseDir, margin);
+        if (span.x > span.y || span.y < low || span.x > high) {
+            node = n.skip;
+        } else if (n.leaf == 0) {
+            ++node;
+        } else {
+            first = n.leaf >> 4;
+            count = n.leaf & 15u;
+            node = n.skip;
+            return true;
+        }
+    }
+    first = count = 0;
+    return false;
+}
+
+}  // namespace rt::cpu

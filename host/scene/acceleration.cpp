@@ -1,0 +1,124 @@
+#include "scene/acceleration.h"
+
+#include "accel/bvh.h"
+#include "layout.h"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rt {
+
+namespace {
+
+constexpr double floatRoundoff = 0x1p-24;
+constexpr double doubleRoundoff = 0x1p-53;
+
+struct Extent {
+    Box bounds;
+    double size = 0;       // the diagonal of bounds
+    double magnitude = 0;  // the largest |x| + |y| + |z| in it
+};
+
+// Everything a ray can start at, pass through or end at: the spheres, the lights, the
+// rectangle primary rays start from (at z = startZ).
+template <class Real>
+Extent extentOf(const SceneBuffersOf<Real>& buffers, double startZ) {
+    Box b{glm::dvec3(-0.5, -0.5, startZ), glm::dvec3(buffers.width - 0.5, buffers.height - 0.5, startZ)};
+    for (const auto& s : buffers.spheres) {
+        b.lo = glm::min(b.lo, glm::dvec3(s.center) - double(s.radius));
+        b.hi = glm::max(b.hi, glm::dvec3(s.center) + double(s.radius));
+    }
+    for (const auto& l : buffers.lights) {
+        b.lo = glm::min(b.lo, glm::dvec3(l.position));
+        b.hi = glm::max(b.hi, glm::dvec3(l.position));
+    }
+    const glm::dvec3 corner = glm::max(glm::abs(b.lo), glm::abs(b.hi));
+    return {b, glm::length(b.hi - b.lo), corner.x + corner.y + corner.z};
+}
+
+// How far beyond the exact sphere a hit test in this arithmetic can find a hit, or how much
+// before its box a root can lie; plus the float slab test's own rounding.
+double growth(AccelFor kind, double radius, const Extent& e) {
+    const double slack = 16 * floatRoundoff * (e.magnitude + e.size);
+    switch (kind) {
+    case AccelFor::seed:
+        // The naive discriminant B*B - |f|^2 + r^2 is off by up to ~16 u D^2 (D: the largest
+        // distance in the scene): a ray 8 u D^2 / r beyond the sphere may still hit it, and a
+        // root moves by up to sqrt(16 u) D where the discriminant is near 0.
+        return 8 * floatRoundoff * e.size * e.size / radius +
+               4 * std::sqrt(floatRoundoff) * e.size + slack;
+    case AccelFor::robust:
+    case AccelFor::float64: {
+        // The kernel's own grazing margin for a ray that has no error yet (its error's growth
+        // is added per ray, shaders/reference.glsl's rayMargin).
+        const double u = kind == AccelFor::robust ? floatRoundoff : doubleRoundoff;
+        return RT_ERROR_MARGIN * u * (6 * e.magnitude + 3 * radius) + slack;
+    }
+    }
+    return slack;
+}
+
+float down(double v) {
+    const float f = float(v);
+    return double(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+
+float up(double v) {
+    const float f = float(v);
+    return double(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+}  // namespace
+
+bool usesBvh(std::size_t sphereCount, Accel accel) {
+    switch (accel) {
+    case Accel::none: return false;
+    case Accel::bvh: return sphereCount > 0;
+    case Accel::automatic: return sphereCount >= bvhCrossover;
+    }
+    return false;
+}
+
+template <class Real>
+void accelerate(SceneBuffersOf<Real>& buffers, AccelFor kind, Accel accel) {
+    const Extent extent = extentOf(buffers, kind == AccelFor::seed ? -1000.0 : 0.0);
+    buffers.sceneExtent = up(extent.size);
+    buffers.nodes.clear();
+    if (!usesBvh(buffers.spheres.size(), accel)) return;
+
+    std::vector<Box> boxes;
+    for (const auto& s : buffers.spheres) {
+        const double reach = double(s.radius) + growth(kind, double(s.radius), extent);
+        boxes.push_back({glm::dvec3(s.center) - reach, glm::dvec3(s.center) + reach});
+    }
+    const Bvh bvh = buildBvh(boxes);
+    auto spheres = buffers.spheres;
+    for (std::size_t i = 0; i < bvh.order.size(); ++i) buffers.spheres[i] = spheres[bvh.order[i]];
+    for (const BvhNode& n : bvh.nodes)
+        buffers.nodes.push_back({
+            .lo = {down(n.bounds.lo.x), down(n.bounds.lo.y), down(n.bounds.lo.z)},
+            .skip = n.skip,
+            .hi = {up(n.bounds.hi.x), up(n.bounds.hi.y), up(n.bounds.hi.z)},
+            .leaf = n.count == 0 ? 0u : (n.first << 4) | n.count,
+        });
+}
+
+template <class Real>
+std::string describeAcceleration(const SceneBuffersOf<Real>& buffers) {
+    if (buffers.nodes.empty())
+        return "accel: none, every ray tests all " + std::to_string(buffers.spheres.size()) +
+               " spheres";
+    return "accel: bvh of " + std::to_string(buffers.nodes.size()) + " nodes over " +
+           std::to_string(buffers.spheres.size()) + " spheres";
+}
+
+template std::string describeAcceleration<float>(const SceneBuffersOf<float>&);
+template std::string describeAcceleration<double>(const SceneBuffersOf<double>&);
+template void accelerate<float>(SceneBuffersOf<float>&, AccelFor, Accel);
+template void accelerate<double>(SceneBuffersOf<double>&, AccelFor, Accel);
+
+}  // namespace rt

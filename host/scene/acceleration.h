@@ -1,0 +1,31 @@
+// Whether a scene gets a BVH, and the BVH itself: built over the prepared spheres, whose order
+// it changes to its leaves' order. Each sphere's box is grown by what rounding can do to the
+// method's hit test (a hit the exact sphere would not have, a root before the box), so a ray
+// that skips a box skips nothing the brute-force loop would have found: images are the same
+// bytes with and without it.
+#pragma once
+
+#include "scene/prepare.h"
+
+#include <cstddef>
+#include <string>
+
+namespace rt {
+
+enum class AccelFor { seed, robust, float64 };  // whose arithmetic the boxes must allow for
+
+// Below this many spheres testing them all is faster than walking a tree on lavapipe
+// (measured by raytrace-bench --accel none|bvh, docs/performance.md).
+inline constexpr std::size_t bvhCrossover = 8;
+
+bool usesBvh(std::size_t sphereCount, Accel accel);
+
+// Sets buffers.sceneExtent and, when usesBvh(), buffers.nodes (reordering buffers.spheres).
+template <class Real>
+void accelerate(SceneBuffersOf<Real>& buffers, AccelFor kind, Accel accel);
+
+// For --stats: "bvh: 341 nodes over 512 spheres" or "no bvh: 3 spheres".
+template <class Real>
+std::string describeAcceleration(const SceneBuffersOf<Real>& buffers);
+
+}  // namespace rt

@@ -1,0 +1,45 @@
+// Which spheres a ray must be tested against: all of them without a BVH, otherwise the leaves
+// whose (grown) boxes its span meets, walked through the skip pointers with no stack. The CPU
+// twin is host/cpu/traversal.h. The order leaves come in differs from the file's, so every
+// caller breaks ties by the sphere's `order`, never by when it came.
+#ifndef RT_TRAVERSAL_GLSL
+#define RT_TRAVERSAL_GLSL
+
+// 1 / d, with a component of 0 replaced by +-1e-20 first: a slab test then never meets
+// 0 * infinity, and the box still spans the whole axis for a ray parallel to it.
+vec3 safeInverse(vec3 d) {
+    const vec3 tiny = vec3(1e-20);
+    return vec3(1.0) / mix(min(d, -tiny), max(d, tiny), greaterThanEqual(d, vec3(0.0)));
+}
+
+// Steps `node` to the next leaf whose box, grown by `margin`, the ray meets somewhere in
+// [low, high]; false when the walk is over. Without a BVH the first call returns every sphere.
+bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float high, float margin,
+              out uint first, out uint count) {
+    if (NODE_COUNT == 0u) {
+        first = 0u;
+        count = SPHERE_COUNT;
+        const bool more = node == 0u;
+        node = 1u;
+        return more;
+    }
+    while (spend() && node < NODE_COUNT) {
+        const GpuNode n = nodeAt(node);
+        const vec2 span = boxSpan(n, origin, inverseDir, margin);
+        if (span.x > span.y || span.y < low || span.x > high) {
+            node = n.skip;
+        } else if (n.leaf == 0u) {
+            ++node;
+        } else {
+            first = n.leaf >> 4;
+            count = n.leaf & 15u;
+            node = n.skip;
+            return true;
+        }
+    }
+    first = 0u;
+    count = 0u;
+    return false;
+}
+
+#endif

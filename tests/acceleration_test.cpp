@@ -1,0 +1,97 @@
+// host/scene/acceleration.cpp with the kernels' walks (shaders/traversal.glsl and its CPU twin):
+// with a BVH or without, every method gives the same bytes on both backends.
+#include "errors.h"
+#include "scene/acceleration.h"
+#include "scene/random_scene.h"
+#include "support.h"
+
+#include <gtest/gtest.h>
+
+namespace rt {
+namespace {
+
+struct AccelCase {
+    std::uint32_t seed;
+    int spheres, width, height;
+    int copies;  // spheres repeated exactly (same centre and radius, another material): ties
+    friend void PrintTo(const AccelCase& c, std::ostream* out) {
+        *out << c.spheres << " spheres + " << c.copies << " copies, " << c.width << "x" << c.height;
+    }
+};
+
+Scene sceneFor(const AccelCase& c) {
+    Scene scene = randomScene({.seed = c.seed, .spheres = c.spheres, .width = c.width, .height = c.height});
+    for (int i = 0; i < c.copies; ++i) {
+        Sphere copy = scene.spheres[std::size_t(i) % scene.spheres.size()];
+        copy.materialId = (copy.materialId + 1) % std::uint32_t(scene.materials.size());
+        scene.spheres.push_back(copy);
+    }
+    return scene;
+}
+
+class SameWithAndWithoutBvh : public testing::TestWithParam<AccelCase> {};
+
+TEST_P(SameWithAndWithoutBvh, EveryMethodOnBothBackends) {
+    const Scene scene = sceneFor(GetParam());
+    for (const Method method : {Method::seed, Method::robust, Method::float64, Method::automatic}) {
+        const std::string name(methodInfo(method).name);
+        RenderReport report;
+        const Image brute = test::cpu().render(scene, {.method = method, .accel = Accel::none}, report);
+        const Image cpuBvh = test::cpu().render(scene, {.method = method, .accel = Accel::bvh}, report);
+        const Image gpuBvh = test::gpu().render(scene, {.method = method, .accel = Accel::bvh}, report);
+        const Image gpuBrute =
+            test::gpu().render(scene, {.method = method, .accel = Accel::none}, report);
+        EXPECT_EQ(cpuBvh, brute) << name << ": the CPU's BVH changed the image";
+        test::expectParity(gpuBvh, cpuBvh, name + " with a BVH");
+        test::expectParity(gpuBrute, brute, name + " without");
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SameWithAndWithoutBvh,
+                         testing::Values(AccelCase{21, 1, 64, 48, 0}, AccelCase{22, 2, 64, 48, 1},
+                                         AccelCase{23, 7, 97, 61, 3}, AccelCase{24, 64, 160, 120, 16},
+                                         AccelCase{25, 512, 200, 150, 64},
+                                         AccelCase{26, 4096, 96, 72, 256}),
+                         [](const testing::TestParamInfo<AccelCase>& info) {
+                             return std::to_string(info.param.spheres) + "spheres";
+                         });
+
+TEST(Acceleration, AutoBuildsATreeFromTheCrossoverOn) {
+    EXPECT_FALSE(usesBvh(bvhCrossover - 1, Accel::automatic));
+    EXPECT_TRUE(usesBvh(bvhCrossover, Accel::automatic));
+    EXPECT_FALSE(usesBvh(100000, Accel::none));
+    EXPECT_TRUE(usesBvh(1, Accel::bvh));
+    EXPECT_FALSE(usesBvh(0, Accel::bvh));  // nothing to build a tree over
+}
+
+TEST(Acceleration, TheTreeKeepsEverySphereAndItsFileOrder) {
+    const Scene scene = sceneFor({27, 300, 100, 100, 20});
+    const SceneBuffers buffers = prepareReference<float>(scene, Accel::bvh);
+    ASSERT_FALSE(buffers.nodes.empty());
+    std::vector<int> seen(scene.spheres.size(), 0);
+    for (const gpu::GpuSphere& s : buffers.spheres) {
+        ASSERT_LT(s.order, scene.spheres.size());
+        ++seen[s.order];
+        EXPECT_EQ(s.materialId, scene.spheres[s.order].materialId);
+        EXPECT_EQ(s.radius, float(scene.spheres[s.order].radius));
+    }
+    for (int count : seen) EXPECT_EQ(count, 1);
+    EXPECT_GT(buffers.sceneExtent, 0.0f);
+}
+
+TEST(Acceleration, LavapipeRefusesALoopItWouldCutShort) {
+    if (!test::onLavapipe()) GTEST_SKIP() << "a limit of lavapipe's only";
+    Scene scene = randomScene({.seed = 28, .spheres = 70000, .width = 8, .height = 8});
+    RenderReport report;
+    try {
+        test::gpu().render(scene, {.method = Method::seed, .accel = Accel::none}, report);
+        ADD_FAILURE() << "70000 spheres without a BVH were not refused";
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("65535"), std::string::npos) << error.what();
+    }
+    // With a BVH no loop is that long: the same scene renders.
+    EXPECT_NO_THROW(test::gpu().render(scene, {.method = Method::seed, .accel = Accel::bvh}, report));
+}
+
+}  // namespace
+}  // namespace rt
