@@ -113,6 +113,7 @@ add_library(raytracer_vulkan OBJECT
   host/vulkan/context.cpp
   host/vulkan/buffer.cpp
   host/vulkan/trace_pipeline.cpp
+  host/vulkan/pipeline_cache.cpp
   host/vulkan/shaders.cpp
   host/vulkan/gpu_backend.cpp
   $<$<BOOL:${RT_PREVIEW}>:host/vulkan/swapchain.cpp host/vulkan/shown_image.cpp host/vulkan/presenter.cpp>

@@ -4,6 +4,8 @@
 #include "support.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 namespace rt {
@@ -70,10 +72,16 @@ TEST(Cli, StatsPrintEveryPhaseAndTheJsonHoldsTheSameKeys) {
     const auto stats = nlohmann::json::parse(test::readText(json));
     EXPECT_EQ(stats["backend"], "gpu");
     EXPECT_EQ(stats["method"], "auto");
-    // What the render chose: no BVH for 3 spheres; float, and double for some pixels.
-    ASSERT_EQ(stats["notes"].size(), 2u);
-    EXPECT_EQ(stats["notes"][0], "accel: none, every ray tests all 3 spheres");
-    EXPECT_TRUE(std::string(stats["notes"][1]).starts_with("auto: float for "));
+    // What the render chose: the pipeline cache it read, no BVH for 3 spheres, float and
+    // double for some pixels (and, on some devices, where those ran).
+    std::vector<std::string> notes;
+    for (const auto& note : stats["notes"]) notes.push_back(note);
+    const auto has = [&](const std::string& start) {
+        return std::ranges::any_of(notes, [&](const std::string& n) { return n.starts_with(start); });
+    };
+    EXPECT_TRUE(has("pipeline cache: "));
+    EXPECT_TRUE(has("accel: none, every ray tests all 3 spheres"));
+    EXPECT_TRUE(has("auto: float for "));
     EXPECT_EQ(stats["width"], 640);
     EXPECT_EQ(stats["height"], 480);
     EXPECT_EQ(stats["spheres"], 3);
@@ -143,6 +151,34 @@ TEST(Cli, AFailedRunLeavesAnExistingOutputUntouched) {
     const auto result = runRaytrace({defaultScene, out.string(), "--method", "magic"});
     EXPECT_EQ(result.exitCode, 2);
     EXPECT_EQ(test::readText(out), "a good old image");
+}
+
+}  // namespace
+}  // namespace rt
+
+namespace rt {
+namespace {
+
+TEST(Cli, ASecondRunReadsThePipelineCacheAndADamagedOneIsIgnored) {
+    const test::TemporaryDirectory directory;
+    const std::map<std::string, std::string> cache{{"XDG_CACHE_HOME", directory.path().string()}};
+    const auto out = (directory / "out.tga").string();
+    const auto first = test::runRaytrace({defaultScene, out, "--stats", "--validate"}, cache);
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    EXPECT_NE(first.out.find("pipeline cache: new, " + directory.path().string()), std::string::npos)
+        << first.out;
+    const auto second = test::runRaytrace({defaultScene, out, "--stats", "--validate"}, cache);
+    ASSERT_EQ(second.exitCode, 0) << second.err;
+    EXPECT_NE(second.out.find("pipeline cache: read "), std::string::npos) << second.out;
+
+    for (const auto& entry : std::filesystem::directory_iterator(directory / "raytrace"))
+        test::writeText(entry.path(), "not a pipeline cache at all, but long enough to look like one");
+    const auto damaged = test::runRaytrace({defaultScene, out, "--stats", "--validate"}, cache);
+    EXPECT_EQ(damaged.exitCode, 0) << damaged.err;
+    EXPECT_NE(damaged.err.find("not a pipeline cache of this device and driver; ignored"),
+              std::string::npos)
+        << damaged.err;
+    EXPECT_EQ(readImage(out), test::render(test::cpu(), loadScene(defaultScene), Method::automatic));
 }
 
 }  // namespace

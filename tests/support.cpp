@@ -21,6 +21,18 @@ extern char** environ;
 
 namespace rt::test {
 
+namespace {
+
+// The tests' pipeline caches go to a folder of their own, not the user's cache; child
+// processes (the raytrace program) inherit it.
+const bool cacheOutsideHome = [] {
+    const auto folder = std::filesystem::temp_directory_path() / "raytrace-test-cache";
+    ::setenv("XDG_CACHE_HOME", folder.c_str(), 1);
+    return true;
+}();
+
+}  // namespace
+
 Backend& gpu() {
     static const std::unique_ptr<Backend> backend =
         makeBackend({.kind = BackendKind::gpu, .validation = true});

@@ -7,6 +7,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <cstdlib>
 #include <cstring>
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -73,6 +74,30 @@ constexpr std::array thoroughChecks{
     vk::ValidationFeatureEnableEXT::eGpuAssistedReserveBindingSlot,
     vk::ValidationFeatureEnableEXT::eBestPractices,
 };
+
+std::string lowercase(std::string text) {
+    std::ranges::transform(text, text.begin(),
+                           [](unsigned char c) { return char(std::tolower(c)); });
+    return text;
+}
+
+// Opening every installed driver costs start-up time (each probes for its hardware): when the
+// device is named after a driver the loader knows by file name, ask it for that driver only
+// (VK_LOADER_DRIVERS_SELECT, loader 1.3.234 and later), unless the user chose drivers already.
+void selectDriversFor(const std::optional<std::string>& choice) {
+    if (!choice || std::getenv("VK_DRIVER_FILES") || std::getenv("VK_ICD_FILENAMES") ||
+        std::getenv("VK_LOADER_DRIVERS_SELECT"))
+        return;
+    const std::string name = lowercase(*choice);
+    const std::pair<const char*, const char*> drivers[] = {
+        {"llvmpipe", "*lvp*"}, {"lavapipe", "*lvp*"}, {"radv", "*radeon*"}, {"amd", "*radeon*"},
+        {"intel", "*intel*"},  {"nvidia", "*nvidia*"}};
+    for (const auto& [part, files] : drivers)
+        if (name.find(part) != std::string::npos) {
+            ::setenv("VK_LOADER_DRIVERS_SELECT", files, 0);
+            return;
+        }
+}
 
 vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationLog* log,
                                   ValidationLevel level,
@@ -157,11 +182,6 @@ DeviceInfo describe(const vk::raii::PhysicalDevice& device, std::uint32_t index)
     return info;
 }
 
-std::string lowercase(std::string text) {
-    std::ranges::transform(text, text.begin(),
-                           [](unsigned char c) { return char(std::tolower(c)); });
-    return text;
-}
 
 vk::raii::SurfaceKHR createSurface(const vk::raii::Instance& instance,
                                    const std::optional<WindowSurface>& window) {
@@ -255,7 +275,8 @@ std::vector<DeviceInfo> listDevices() {
 }
 
 Context::Context(const ContextOptions& options)
-    : log(options.validation != ValidationLevel::off ? std::make_unique<ValidationLog>() : nullptr),
+    : log((selectDriversFor(options.device),
+           options.validation != ValidationLevel::off ? std::make_unique<ValidationLog>() : nullptr)),
       instance(createInstance(loader, log.get(), options.validation,
                               options.window ? options.window->instanceExtensions
                                              : std::vector<std::string>{})),

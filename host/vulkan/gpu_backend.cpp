@@ -9,10 +9,13 @@
 #include "tiles.h"
 #include "timer.h"
 #include "vulkan/buffer.h"
+#include "vulkan/pipeline_cache.h"
 #include "vulkan/shaders.h"
 #include "vulkan/trace_pipeline.h"
 
 #include <array>
+#include <atomic>
+#include <thread>
 #include <map>
 
 namespace rt {
@@ -164,6 +167,7 @@ public:
                                        })
                                        .front())),
           fence_(context_.device, vk::FenceCreateInfo{}),
+          pipelineCache_(context_),
           loopBudget_(loopBudgetOf(context_)) {
         context_.checkValidation();
     }
@@ -175,17 +179,19 @@ public:
         PixelCounts counts;
         report_ = &report;
         scene_ = &scene;
+        if (std::exchange(firstRender_, false)) report.notes.push_back(pipelineCache_.note());
         switch (settings.method) {
         case Method::seed: {
             const SceneBuffers buffers = prepared(prepareSeed(scene, settings.accel));
             finishOnCpu(renderTiles(Kernel::seed, buffers, image, counts).unfinished, image,
-                        [&](glm::vec2 p) { return cpu::seedPixel(buffers, p); });
+                        [&](glm::vec2 p) { return cpu::seedPixel(buffers, p); }, loopLimit());
             break;
         }
         case Method::robust: {
             const SceneBuffers buffers = prepared(prepareReference<float>(scene, settings.accel));
             finishOnCpu(renderTiles(Kernel::robust, buffers, image, counts).unfinished, image,
-                        [&](glm::vec2 p) { return cpu::referencePixel(buffers, p, counts); });
+                        [&](glm::vec2 p) { return cpu::referencePixel(buffers, p, counts); },
+                        loopLimit());
             break;
         }
         case Method::float64: {
@@ -193,7 +199,8 @@ public:
             const SceneBuffers64 buffers =
                 prepared(prepareReference<double>(scene, settings.accel));
             finishOnCpu(renderTiles(Kernel::float64, buffers, image, counts).unfinished, image,
-                        [&](glm::vec2 p) { return cpu::referencePixel(buffers, p, counts); });
+                        [&](glm::vec2 p) { return cpu::referencePixel(buffers, p, counts); },
+                        loopLimit());
             break;
         }
         case Method::automatic: renderAutomatic(scene, settings.accel, image, counts); break;
@@ -220,7 +227,8 @@ private:
         auto found = pipelines_.find(key);
         if (found == pipelines_.end()) {
             const Timer timer;
-            found = pipelines_.try_emplace(key, context_, kernelSpirv(kernel), counts).first;
+            found = pipelines_.try_emplace(key, context_, pipelineCache_.handle(),
+                                           kernelSpirv(kernel), counts).first;
             report_->pipelineMs += timer.milliseconds();
         }
         return found->second;
@@ -346,42 +354,53 @@ private:
     // same bytes, without the device's limit.
     template <class TracePixel>
     void finishOnCpu(const std::vector<std::uint32_t>& positions, Image& image,
-                     const TracePixel& tracePixel) {
+                     const TracePixel& tracePixel, const std::string& why) {
         if (positions.empty()) return;
-        report_->notes.push_back(context_.info.name + "'s loop limit: " +
-                                 std::to_string(positions.size()) + " pixels finished on the CPU");
-        for (const std::uint32_t position : positions) {
-            const int x = int(position & 0xFFFF), y = int(position >> 16);
-            image.at(x, y) = tracePixel(glm::vec2(float(x), float(y)));
-        }
+        report_->notes.push_back(why + ": " + std::to_string(positions.size()) +
+                                 " pixels traced on the CPU");
+        std::atomic<std::size_t> next{0};
+        const auto worker = [&] {
+            for (std::size_t i = next++; i < positions.size(); i = next++) {
+                const int x = int(positions[i] & 0xFFFF), y = int(positions[i] >> 16);
+                image.at(x, y) = tracePixel(glm::vec2(float(x), float(y)));
+            }
+        };
+        std::vector<std::jthread> pool;
+        if (positions.size() > 1024)
+            for (unsigned t = 1; t < std::thread::hardware_concurrency(); ++t) pool.emplace_back(worker);
+        worker();
     }
 
+    std::string loopLimit() const { return context_.info.name + "'s loop limit"; }
+
     // Float everywhere, then double for the pixels float flagged: on the device when it has
-    // shaderFloat64, else on the host with the CPU backend's double twin.
+    // shaderFloat64 and is not the CPU itself. On lavapipe the CPU twin traces those few pixels
+    // in less time than compiling the double kernel takes (about 20 ms), with the same bytes;
+    // on a device without shaderFloat64 it has to.
     void renderAutomatic(const Scene& scene, Accel accel, Image& image, PixelCounts& counts) {
         const SceneBuffers buffers = prepared(prepareReference<float>(scene, accel));
         const SceneBuffers64 buffers64 = prepared(prepareReference<double>(scene, accel), false);
         PixelCounts floatCounts;
         const Leftovers left = renderTiles(Kernel::robust, buffers, image, floatCounts);
         counts.capped += floatCounts.capped;  // flagged pixels' caps come from their double trace
-        std::vector<std::uint32_t> unfinished64;
-        if (context_.info.float64) {
-            unfinished64 = renderList(Kernel::float64List, buffers64, left.uncertain, image, counts)
-                               .unfinished;
-        } else {
-            report_->notes.push_back("auto: " + context_.info.name +
-                                     " has no shaderFloat64; the double pixels are traced on the CPU");
-            unfinished64 = left.uncertain;
-        }
-        finishOnCpu(unfinished64, image, [&](glm::vec2 p) {
+        const auto inDouble = [&](glm::vec2 p) {
             unsigned flags = 0;
             const Rgb8 pixel = cpu::toRgb8(cpu::Reference<double>::traceReference(buffers64, p, flags));
             counts.addRetraced(flags);
             return pixel;
-        });
-        finishOnCpu(left.unfinished, image, [&](glm::vec2 p) {
-            return cpu::automaticPixel(buffers, buffers64, p, counts);
-        });
+        };
+        if (!context_.info.float64)
+            finishOnCpu(left.uncertain, image, inDouble, "auto: no shaderFloat64 on " + context_.info.name);
+        else if (context_.info.type == "Cpu")
+            finishOnCpu(left.uncertain, image, inDouble,
+                        "auto: in double on the CPU " + context_.info.name + " runs on");
+        else
+            finishOnCpu(renderList(Kernel::float64List, buffers64, left.uncertain, image, counts)
+                            .unfinished,
+                        image, inDouble, loopLimit());
+        finishOnCpu(left.unfinished, image,
+                    [&](glm::vec2 p) { return cpu::automaticPixel(buffers, buffers64, p, counts); },
+                    loopLimit());
     }
 
     void dispatch(const TracePipeline& pipeline, const DeviceScene& deviceScene,
@@ -415,8 +434,10 @@ private:
     vk::raii::CommandPool commandPool_;
     vk::raii::CommandBuffer commandBuffer_;
     vk::raii::Fence fence_;
+    PipelineCache pipelineCache_;
     std::map<std::pair<Kernel, SceneCounts>, TracePipeline> pipelines_;
     std::uint32_t loopBudget_;
+    bool firstRender_ = true;
     RenderReport* report_ = nullptr;  // the render in progress
     const Scene* scene_ = nullptr;
 };

@@ -52,7 +52,8 @@ vk::raii::ShaderModule createShader(const Context& context, std::span<const std:
                                                   });
 }
 
-vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::PipelineLayout& layout,
+vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::PipelineCache& cache,
+                                  const vk::raii::PipelineLayout& layout,
                                   const vk::raii::ShaderModule& shader, SceneCounts counts) {
     const std::array entries{
         vk::SpecializationMapEntry{.constantID = RT_SPEC_SPHERE_COUNT,
@@ -65,7 +66,7 @@ vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::Pipeli
                                                 .pMapEntries = entries.data(),
                                                 .dataSize = sizeof counts,
                                                 .pData = &counts};
-    return vk::raii::Pipeline(context.device, nullptr,
+    return vk::raii::Pipeline(context.device, cache,
                               vk::ComputePipelineCreateInfo{
                                   .stage = {.stage = vk::ShaderStageFlagBits::eCompute,
                                             .module = *shader,
@@ -77,11 +78,11 @@ vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::Pipeli
 
 }  // namespace
 
-TracePipeline::TracePipeline(const Context& context, std::span<const std::uint32_t> spirv,
-                             SceneCounts counts)
+TracePipeline::TracePipeline(const Context& context, const vk::raii::PipelineCache& cache,
+                             std::span<const std::uint32_t> spirv, SceneCounts counts)
     : setLayout(createSetLayout(context)),
       layout(createLayout(context, setLayout)),
       shader(createShader(context, spirv)),
-      pipeline(createPipeline(context, layout, shader, counts)) {}
+      pipeline(createPipeline(context, cache, layout, shader, counts)) {}
 
 }  // namespace rt::vulkan

@@ -17,7 +17,8 @@ struct SceneCounts {
 };
 
 struct TracePipeline {
-    TracePipeline(const Context& context, std::span<const std::uint32_t> spirv, SceneCounts counts);
+    TracePipeline(const Context& context, const vk::raii::PipelineCache& cache,
+                  std::span<const std::uint32_t> spirv, SceneCounts counts);
 
     vk::raii::DescriptorSetLayout setLayout;
     vk::raii::PipelineLayout layout;
