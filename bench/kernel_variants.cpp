@@ -19,6 +19,7 @@
 
 #include "variantStorageSpv.spv.h"
 #include "variantStorageSpecSpv.spv.h"
+#include "variantLoopLimitSpv.spv.h"
 #include "variantStorageBroadcastSpv.spv.h"
 #include "variantTexelSpv.spv.h"
 #include "variantTexelSpecSpv.spv.h"
@@ -174,6 +175,65 @@ std::pair<double, std::uint64_t> measure(const Context& context, const Variant& 
     return {times[times.size() / 2], checksum};
 }
 
+// Two loops of `count` iterations in one invocation: what each really ran.
+std::pair<std::uint32_t, std::uint32_t> loopCounts(const Context& context, std::uint32_t count) {
+    Buffer counts(context, 8, MemoryUse::readback);
+    const vk::DescriptorSetLayoutBinding binding{.binding = 1,
+                                                 .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                                 .descriptorCount = 1,
+                                                 .stageFlags = vk::ShaderStageFlagBits::eCompute};
+    const vk::raii::DescriptorSetLayout setLayout(
+        context.device, vk::DescriptorSetLayoutCreateInfo{.bindingCount = 1, .pBindings = &binding});
+    const vk::PushConstantRange range{.stageFlags = vk::ShaderStageFlagBits::eCompute, .size = 12};
+    const vk::raii::PipelineLayout layout(
+        context.device, vk::PipelineLayoutCreateInfo{.setLayoutCount = 1, .pSetLayouts = &*setLayout,
+                                                     .pushConstantRangeCount = 1, .pPushConstantRanges = &range});
+    const vk::raii::ShaderModule shader(
+        context.device, vk::ShaderModuleCreateInfo{.codeSize = sizeof variantLoopLimitSpv,
+                                                   .pCode = variantLoopLimitSpv});
+    const vk::raii::Pipeline pipeline(
+        context.device, nullptr,
+        vk::ComputePipelineCreateInfo{
+            .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *shader, .pName = "main"},
+            .layout = *layout});
+    const vk::DescriptorPoolSize size{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 1};
+    const vk::raii::DescriptorPool pool(
+        context.device,
+        vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                                     .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &size});
+    vk::raii::DescriptorSets sets(context.device, vk::DescriptorSetAllocateInfo{
+                                                      .descriptorPool = *pool, .descriptorSetCount = 1,
+                                                      .pSetLayouts = &*setLayout});
+    const vk::DescriptorBufferInfo info{.buffer = counts.handle(), .range = VK_WHOLE_SIZE};
+    context.device.updateDescriptorSets(
+        vk::WriteDescriptorSet{.dstSet = *sets[0], .dstBinding = 1, .descriptorCount = 1,
+                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &info},
+        {});
+    const vk::raii::CommandPool commandPool(context.device,
+                                            vk::CommandPoolCreateInfo{.queueFamilyIndex = context.queueFamily});
+    vk::raii::CommandBuffers commands(context.device, vk::CommandBufferAllocateInfo{
+                                                          .commandPool = *commandPool,
+                                                          .level = vk::CommandBufferLevel::ePrimary,
+                                                          .commandBufferCount = 1});
+    commands[0].begin({});
+    commands[0].bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
+    commands[0].bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout, 0, *sets[0], {});
+    const std::array<std::uint32_t, 3> push{0, 0, count};
+    commands[0].pushConstants<std::uint32_t>(*layout, vk::ShaderStageFlagBits::eCompute, 0, push);
+    commands[0].dispatch(1, 1, 1);
+    const vk::MemoryBarrier toHost{.srcAccessMask = vk::AccessFlagBits::eShaderWrite,
+                                   .dstAccessMask = vk::AccessFlagBits::eHostRead};
+    commands[0].pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader,
+                                vk::PipelineStageFlagBits::eHost, {}, toHost, {}, {});
+    commands[0].end();
+    const vk::raii::Fence fence(context.device, vk::FenceCreateInfo{});
+    context.queue.submit(vk::SubmitInfo{.commandBufferCount = 1, .pCommandBuffers = &*commands[0]}, *fence);
+    if (context.device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+        throw RuntimeError("waiting for the device failed");
+    const auto* result = static_cast<const std::uint32_t*>(counts.read());
+    return {result[0], result[1]};
+}
+
 int run(int argc, char** argv) {
     CLI::App app{"Times one brute-force sphere loop with the scene data in storage, uniform and "
                  "texel buffers, on one device.",
@@ -192,6 +252,9 @@ int run(int argc, char** argv) {
     const Context context(ContextOptions{.device = device});
     std::cout << "device: " << context.info.name << " (" << context.info.driver << "), " << width
               << " x " << height << ", median of " << repeats << "\n\n";
+    const auto [first, second] = loopCounts(context, 40000);
+    std::printf("two loops of 40000 iterations in one invocation ran %u and %u times%s\n\n", first,
+                second, first + second < 80000 ? ": the device ends loops early" : "");
     std::printf("%-40s %8s %12s %10s\n", "variant", "spheres", "median ms", "vs storage");
     for (const int count : counts) {
         if (count < 1 || std::size_t(count) > uniformSpheres)
