@@ -68,13 +68,13 @@ endfunction()
 rt_add_kernel(traceSeedSpv trace.comp RT_METHOD_SEED)
 rt_add_kernel(traceRobustSpv trace.comp RT_METHOD_REFERENCE)
 rt_add_kernel(traceDoubleSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64)
-rt_add_kernel(traceDoubleListSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_PIXEL_LIST)
 
 # ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------
 add_library(raytracer STATIC
   host/backend.cpp
   host/method.cpp
   host/method_report.cpp
+  host/supersampling.cpp
   host/render_memory.cpp
   host/scene/parse.cpp
   host/scene/scene_file.cpp
@@ -110,6 +110,9 @@ add_library(raytracer_vulkan OBJECT
   host/vulkan/validation.cpp
   host/vulkan/context.cpp
   host/vulkan/buffer.cpp
+  host/vulkan/device_scene.cpp
+  host/vulkan/dispatch_batch.cpp
+  host/vulkan/timestamps.cpp
   host/vulkan/trace_pipeline.cpp
   host/vulkan/shaders.cpp
   host/vulkan/gpu_backend.cpp
@@ -130,8 +133,7 @@ else()
   target_sources(raytrace PRIVATE host/preview/preview_unavailable.cpp)
 endif()
 
-add_executable(raytrace-accuracy bench/raytrace_accuracy.cpp)
-target_link_libraries(raytrace-accuracy PRIVATE raytracer CLI11::CLI11)
+add_subdirectory(bench)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

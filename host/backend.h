@@ -5,7 +5,9 @@
 #include "image/image.h"
 #include "method.h"
 #include "scene/scene.h"
+#include "supersampling.h"
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +18,7 @@ namespace rt {
 // What to render, beyond the scene: everything a user can choose per image.
 struct RenderSettings {
     Method method = Method::seed;
+    Sampling sampling;
 };
 
 // What one render did. Milliseconds of each phase (0 for a phase a backend does not have),
@@ -24,6 +27,13 @@ struct RenderReport {
     double pipelineMs = 0;  // kernel preparation, once per method and backend
     double renderMs = 0;    // upload, trace, wait
     double readbackMs = 0;  // from the device's buffer into the Image
+    // The tracing alone, inside renderMs: GPU timestamps around the dispatches on the GPU
+    // backend (the steady clock where the device has none), plus the host's share of adaptive
+    // sampling; the steady clock around the pixel loops on the CPU backend. What
+    // raytrace-bench compares.
+    double traceMs = 0;
+    std::uint64_t primaryRays = 0;    // sample positions traced, counted by the kernel
+    std::uint64_t refinedPixels = 0;  // adaptive sampling: pixels given more than one ray
     std::vector<std::string> notes;
 };
 
@@ -45,6 +55,7 @@ struct BackendOptions {
     bool validation = false;            // GPU: Khronos validation layer; any message is an error
     bool thoroughValidation = false;    // GPU: also sync, GPU-assisted, best practices (implies validation)
     unsigned threads = 0;               // CPU: 0 means every core
+    int maxTilePixels = 0;              // GPU: pixels a dispatch draws at most; 0: 4 Mi
 };
 
 // Creating a GPU backend is the "setup" phase: instance, device, queue.

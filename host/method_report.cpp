@@ -16,6 +16,15 @@ std::string share(std::size_t part, std::size_t whole) {
 
 }  // namespace
 
+void countPixels(const std::vector<std::uint8_t>& flags, PixelCounts& counts) {
+    for (const std::uint8_t f : flags) {
+        if (f & flagTracedInDouble)
+            counts.addRetraced(f);
+        else
+            counts.add(f);
+    }
+}
+
 void describeCounts(Method method, const PixelCounts& counts, const Image& image,
                     RenderReport& report) {
     const std::size_t pixels = image.pixels.size();

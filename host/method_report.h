@@ -8,6 +8,8 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace rt {
 
@@ -27,6 +29,14 @@ struct PixelCounts {
         if (flags64 & RT_FLAG_BOUNCE_CAP) ++capped;
     }
 };
+
+// The backends keep each pixel's final RT_FLAG_... bits, the flags of the samples that made
+// it, and this one of their own where the pixel was traced again in double (method auto).
+inline constexpr std::uint8_t flagTracedInDouble = 0x80;
+
+// Counts the pixels' final flags: supersampling may trace a pixel more than once (adaptive
+// sampling's refine pass), and only its last value counts.
+void countPixels(const std::vector<std::uint8_t>& flags, PixelCounts& counts);
 
 void describeCounts(Method method, const PixelCounts& counts, const Image& image,
                     RenderReport& report);

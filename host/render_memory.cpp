@@ -9,16 +9,22 @@
 
 namespace rt {
 
-std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format) {
+std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sampling& sampling) {
     const std::uint64_t pixels = std::uint64_t(scene.width) * std::uint64_t(scene.height);
     const std::uint64_t image = 3 * pixels;
     const std::uint64_t writer = format == ImageFormat::png ? 2 * image : std::uint64_t(1) << 20;
     const std::uint64_t gpuTile = 4 * std::min<std::uint64_t>(pixels, std::uint64_t(1) << 22);
+    const std::uint64_t flags = pixels;
+    const std::uint64_t sums = sampling.adaptive || sampling.gridSize > 1
+                                   ? sizeof(gpu::GpuSampleSumF64) * std::min<std::uint64_t>(pixels, 1u << 20)
+                                   : 0;
+    // The refined copy of the image, and the list: a mark, a position and a packed position.
+    const std::uint64_t refine = sampling.adaptive ? (3 + 1 + 8 + 4) * pixels : 0;
     const std::uint64_t sceneBytes =
         scene.spheres.size() * (sizeof(Sphere) + sizeof(gpu::GpuSphere)) +
         scene.materials.size() * (sizeof(Material) + sizeof(gpu::GpuMaterial)) +
         scene.lights.size() * (sizeof(Light) + sizeof(gpu::GpuLight));
-    return image + writer + gpuTile + sceneBytes;
+    return image + writer + gpuTile + flags + sums + refine + sceneBytes;
 }
 
 std::uint64_t physicalMemoryBytes() {
@@ -36,8 +42,9 @@ std::string byteText(std::uint64_t bytes) {
     return text;
 }
 
-void checkRenderMemory(const Scene& scene, ImageFormat format, std::uint64_t limit) {
-    const std::uint64_t needed = renderMemoryBytes(scene, format);
+void checkRenderMemory(const Scene& scene, ImageFormat format, std::uint64_t limit,
+                       const Sampling& sampling) {
+    const std::uint64_t needed = renderMemoryBytes(scene, format, sampling);
     if (needed <= limit) return;
     throw InputError(scene.source + ":" + std::to_string(scene.sizeLine) + ": the " +
                      std::to_string(scene.width) + " x " + std::to_string(scene.height) +

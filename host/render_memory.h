@@ -5,6 +5,7 @@
 
 #include "image/write_image.h"
 #include "scene/scene.h"
+#include "supersampling.h"
 
 #include <cstdint>
 #include <string>
@@ -13,17 +14,21 @@ namespace rt {
 
 // The bytes held at once at the peak of a render: the whole image, the writer's buffers (stb's
 // PNG encoder filters and compresses a copy of the whole image; TGA goes out in 1 MiB bands),
-// a GPU tile of mapped readback memory, and the scene as written and as buffers. Not counted:
-// the list of pixels that method auto traces again in double (4 bytes for each pixel float
-// leaves uncertain: at most 4 bytes a pixel, in a scene made to defeat float).
-std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format);
+// a GPU tile of mapped readback memory, the pixels' flags (a byte each), the scene as written
+// and as buffers; with more than one sample a pixel, the GPU's running sums (96 bytes an item
+// in double, at most 1 Mi items); with adaptive sampling, the copy of the image it refines and
+// its list of pixels (at most 13 bytes a pixel: every pixel refined). Not counted: the list of
+// pixels that method auto traces again in double (4 bytes for each pixel float leaves
+// uncertain: at most 4 bytes a pixel, in a scene made to defeat float).
+std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sampling& sampling = {});
 
 // This machine's physical memory: the default limit, since a render beyond it could only swap
 // or be killed.
 std::uint64_t physicalMemoryBytes();
 
 // Throws InputError "file:line: the W x H image needs about N GiB ..., more than ... allows".
-void checkRenderMemory(const Scene& scene, ImageFormat format, std::uint64_t limit);
+void checkRenderMemory(const Scene& scene, ImageFormat format, std::uint64_t limit,
+                       const Sampling& sampling = {});
 
 std::string byteText(std::uint64_t bytes);  // "1.5 GiB", "640 KiB", "12 bytes"
 

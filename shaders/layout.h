@@ -21,7 +21,7 @@ using uint = std::uint32_t;
 #define RT_STRUCT64(Name) struct Name
 #endif
 
-// Workgroup of 8 x 8 invocations: one pixel each. 64 fills two 32-wide warps or one
+// Workgroup of 8 x 8 invocations: one pixel (one sample of it) each. 64 fills two 32-wide warps or one
 // 64-wide wave, and is 8 of lavapipe's 8-wide AVX2 subgroups.
 #define RT_WORKGROUP_SIZE_X 8
 #define RT_WORKGROUP_SIZE_Y 8
@@ -30,15 +30,25 @@ using uint = std::uint32_t;
 #define RT_BINDING_MATERIALS 1
 #define RT_BINDING_LIGHTS 2
 #define RT_BINDING_PIXELS 3
-#define RT_BINDING_PIXEL_LIST 4  // kernels built with RT_PIXEL_LIST: which pixels to trace
+#define RT_BINDING_PIXEL_LIST 4  // with RT_SAMPLE_LIST: which pixels to trace
 #define RT_NO_PIXEL 0xFFFFFFFFu  // a pixel list entry that stands for nothing: x | y << 16
+#define RT_BINDING_COUNTERS 5
+#define RT_BINDING_SUMS 6
+
+// What a dispatch does with its sample (PushConstants::sampleFlags).
+#define RT_SAMPLE_FIRST 1u      // the item's first sample: its sum starts here
+#define RT_SAMPLE_LAST 2u       // the item's last: write the average to pixels
+#define RT_SAMPLE_LIST 4u       // items are the pixel list's pixels, not the tile's
+#define RT_SAMPLE_UNSETTLED 8u  // only items whose samples so far differ beyond the threshold
+#define RT_SAMPLE_RESOLVE 16u   // trace nothing: write every item's average so far
 
 // Flags a kernel may leave in the alpha byte of a pixel (opaque pixels have none).
 #define RT_FLAG_UNCERTAIN 1u  // float may be wrong here by more than a step: trace in double
 #define RT_FLAG_BOUNCE_CAP 2u // the reflection series was cut at maxBounces, not settled
 
 // The reference methods follow reflections until the 8-bit result is settled, up to this many
-// bounces; lavapipe ends any loop after 65535 iterations, well beyond it.
+// bounces. (lavapipe ends every loop of an invocation once all its loops together have run
+// 65535 times: a ray through s spheres spends about 3 s of them a bounce.)
 #define RT_MAX_BOUNCES 10000u
 
 // How many times its first-order rounding-error bound a float decision must clear to count as
@@ -96,9 +106,45 @@ RT_STRUCT64(GpuLightF64) {
 };
 #endif
 
-// Push constants: what changes between dispatches of one pipeline. The image is rendered
-// in tiles: the invocation at (i, j) of a dispatch draws pixel tileOrigin + (i, j). A kernel
-// built with RT_PIXEL_LIST instead draws pixel pixelList[i] for i < tileWidth.
+// What the kernel counts in one submission (host/backend.h's RenderReport adds them up):
+// primary rays, one per sample position, in two words, which a submission of large tiles
+// (BackendOptions::maxTilePixels) can outgrow.
+RT_STRUCT(GpuCounters) {
+    uint primaryRaysLow;
+    uint primaryRaysHigh;
+    uint pad0;
+    uint pad1;
+};
+
+// One item's samples so far: their sum, how many, the RT_FLAG_... bits of any of them, and the
+// range of each channel in 8-bit steps (adaptive sampling refines while it exceeds the
+// threshold). In the kernel's precision, like the colours summed.
+RT_STRUCT(GpuSampleSum) {
+    vec3 sum;
+    uint samples;
+    vec3 low;
+    uint flags;
+    vec3 high;
+    float pad0;
+};
+#if defined(__cplusplus) || defined(RT_FLOAT64)
+RT_STRUCT64(GpuSampleSumF64) {
+    dvec3 sum;
+    uint samples;
+    uint flags;
+    dvec3 low;
+    double pad0;
+    dvec3 high;
+    double pad1;
+};
+#endif
+
+// Push constants: what changes between dispatches of one pipeline. A dispatch traces one
+// sample for each of its items: the pixels of a tile (the invocation at (i, j) draws pixel
+// tileOrigin + (i, j)) or, with RT_SAMPLE_LIST, pixel pixelList[j * tileWidth + i]. The sample
+// is cell (sampleX, sampleY) of the gridSize x gridSize grid over the pixel
+// (host/supersampling.h). One sample a dispatch, never a loop over samples inside one
+// invocation: lavapipe would end its loops (above).
 RT_STRUCT(PushConstants) {
     uint imageWidth;
     uint imageHeight;
@@ -112,6 +158,14 @@ RT_STRUCT(PushConstants) {
     // reflection coefficient left (sum of light * brightest diffuse / (1 - max reflection)).
     vec3 remainingBound;
     uint maxBounces;
+    uint sampleX;
+    uint sampleY;
+    uint gridSize;
+    uint sampleFlags;  // RT_SAMPLE_...
+    float threshold;   // RT_SAMPLE_UNSETTLED: in 8-bit steps
+    uint pad0;
+    uint pad1;
+    uint pad2;
 };
 
 #ifdef __cplusplus
@@ -123,9 +177,17 @@ static_assert(sizeof(GpuSphereF64) == 64 && offsetof(GpuSphereF64, radius) == 24
               offsetof(GpuSphereF64, materialId) == 32);
 static_assert(sizeof(GpuMaterialF64) == 32 && offsetof(GpuMaterialF64, reflection) == 24);
 static_assert(sizeof(GpuLightF64) == 64 && offsetof(GpuLightF64, intensity) == 32);
-static_assert(sizeof(PushConstants) == 48 && offsetof(PushConstants, sphereCount) == 24 &&
+static_assert(sizeof(GpuCounters) == 16);
+static_assert(sizeof(GpuSampleSum) == 48 && offsetof(GpuSampleSum, samples) == 12 &&
+              offsetof(GpuSampleSum, low) == 16 && offsetof(GpuSampleSum, flags) == 28 &&
+              offsetof(GpuSampleSum, high) == 32);
+static_assert(sizeof(GpuSampleSumF64) == 96 && offsetof(GpuSampleSumF64, samples) == 24 &&
+              offsetof(GpuSampleSumF64, flags) == 28 && offsetof(GpuSampleSumF64, low) == 32 &&
+              offsetof(GpuSampleSumF64, high) == 64);
+static_assert(sizeof(PushConstants) == 80 && offsetof(PushConstants, sphereCount) == 24 &&
               offsetof(PushConstants, remainingBound) == 32 &&
-              offsetof(PushConstants, maxBounces) == 44);
+              offsetof(PushConstants, maxBounces) == 44 && offsetof(PushConstants, sampleX) == 48 &&
+              offsetof(PushConstants, sampleFlags) == 60 && offsetof(PushConstants, threshold) == 64);
 }  // namespace rt::gpu
 #endif
 

@@ -12,6 +12,7 @@
 #define SPHERE_T GpuSphereF64
 #define MATERIAL_T GpuMaterialF64
 #define LIGHT_T GpuLightF64
+#define SAMPLE_SUM_T GpuSampleSumF64
 #else
 #define REAL float
 #define VEC3 vec3
@@ -20,6 +21,7 @@
 #define SPHERE_T GpuSphere
 #define MATERIAL_T GpuMaterial
 #define LIGHT_T GpuLight
+#define SAMPLE_SUM_T GpuSampleSum
 #endif
 
 #endif

@@ -6,6 +6,7 @@ add_executable(raytrace_tests
   accuracy_test.cpp
   atomic_file_test.cpp
   xvfb.cpp
+  bench_test.cpp
   cli_test.cpp
   cli_faults_test.cpp
   file_watcher_test.cpp
@@ -13,11 +14,13 @@ add_executable(raytrace_tests
   letterbox_test.cpp
   parity_test.cpp
   parse_test.cpp
+  plot_test.cpp
   prepare_test.cpp
   preview_state_test.cpp
   preview_test.cpp
   reference_test.cpp
   render_memory_test.cpp
+  sampling_test.cpp
   save_name_test.cpp
   scene_file_test.cpp
   seed_test.cpp
@@ -27,8 +30,9 @@ target_link_libraries(raytrace_tests PRIVATE raytracer GTest::gtest_main nlohman
 target_compile_definitions(raytrace_tests PRIVATE
   RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RT_RAYTRACE_EXE="$<TARGET_FILE:raytrace>"
-  RT_HAS_PREVIEW=$<BOOL:${RT_PREVIEW}>)
-add_dependencies(raytrace_tests raytrace)
+  RT_HAS_PREVIEW=$<BOOL:${RT_PREVIEW}>
+  RT_BENCH_EXE="$<TARGET_FILE:raytrace-bench>")
+add_dependencies(raytrace_tests raytrace raytrace-bench)
 
 # Every test runs on real lavapipe, whatever else is installed.
 set(RT_TEST_ENVIRONMENT

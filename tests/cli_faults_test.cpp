@@ -222,13 +222,18 @@ TEST(CliFaults, RefusesARenderLargerThanTheMemoryAllowed) {
     const OutputFolder folder;
     const auto scene = writeSizedScene(folder.path(), 65535, 65535);
     const std::string text = test::readText(scene);
-    // 65535 * 65535 * 3 image bytes, 1 MiB of TGA band, 16 MiB of GPU tile, 128 bytes of scene.
+    // 65535 * 65535 * 3 image bytes and as many flag bytes, 1 MiB of TGA band, 16 MiB of GPU
+    // tile, 128 bytes of scene.
     expectFailure(runRaytrace({scene.string(), folder.output().string(), "--max-memory", "4G"}), 2,
-                  "sized.txt:2: the 65535 x 65535 image needs about 12 GiB (12902334595 bytes) to "
+                  "sized.txt:2: the 65535 x 65535 image needs about 16 GiB (17197170820 bytes) to "
                   "render and write as TGA, more than --max-memory 4.0 GiB allows");
     folder.expectUntouched({{"sized.txt", text}});
     expectFailure(runRaytrace({defaultScene, folder.output().string(), "--max-memory", "1M"}), 2,
-                  "codermind.txt:5: the 640 x 480 image needs about 3.1 MiB");
+                  "codermind.txt:5: the 640 x 480 image needs about 3.3 MiB");
+    // Adaptive sampling also keeps the GPU's running sums and the refine pass's copy and list.
+    expectFailure(runRaytrace({defaultScene, folder.output().string(), "--max-memory", "20M",
+                               "--spp", "adaptive"}),
+                  2, "codermind.txt:5: the 640 x 480 image needs about 36 MiB");
     folder.expectUntouched({{"sized.txt", text}});
 }
 

@@ -53,9 +53,10 @@ TEST(Cli, ListsLavapipe) {
 TEST(Cli, HelpNamesTheOptionsAndExitsZero) {
     const auto result = runRaytrace({"--help"});
     EXPECT_EQ(result.exitCode, 0);
-    for (const char* option : {"--backend", "--method", "--device", "--list-devices", "--stats",
-                               "--stats-json", "--threads", "--validate", "--preview",
-                               "--frames", "--validate-thorough", "--max-memory"})
+    for (const char* option : {"--backend", "--method", "--spp", "--adaptive-threshold", "--device",
+                               "--list-devices", "--stats", "--stats-json", "--threads",
+                               "--validate", "--preview", "--frames", "--validate-thorough",
+                               "--max-memory"})
         EXPECT_NE(result.out.find(option), std::string::npos) << option;
 }
 
@@ -86,6 +87,38 @@ TEST(Cli, StatsPrintEveryPhaseAndTheJsonHoldsTheSameKeys) {
     }
     EXPECT_GT(double(stats["ms"]["render"]), 0.0);
     EXPECT_GE(double(stats["ms"]["total"]), sum * 0.999);  // the phases fit inside the total
+}
+
+TEST(Cli, OneSampleIsByteIdenticalToNoSamplingOptionAndTheStatsCountTheRays) {
+    const test::TemporaryDirectory directory;
+    const auto plain = directory / "plain.tga", one = directory / "one.tga";
+    const auto json = directory / "stats.json";
+    ASSERT_EQ(runRaytrace({defaultScene, plain.string(), "--validate"}).exitCode, 0);
+    const auto result = runRaytrace({defaultScene, one.string(), "--spp", "1", "--validate",
+                                     "--stats-json", json.string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_EQ(test::readText(plain), test::readText(one));
+    const auto stats = nlohmann::json::parse(test::readText(json));
+    EXPECT_EQ(stats["spp"], "1");
+    // auto (the default method) traces again in double where float is unsure: a few more.
+    EXPECT_GE(std::uint64_t(stats["primary_rays"]), 640u * 480u);
+    EXPECT_LT(std::uint64_t(stats["primary_rays"]), 640u * 480u * 2);
+    EXPECT_EQ(stats["refined_pixels"], 0);
+    EXPECT_GT(double(stats["ms"]["trace"]), 0.0);
+}
+
+TEST(Cli, AdaptiveSamplingTakesAThresholdAndSaysWhatItRefined) {
+    const test::TemporaryDirectory directory;
+    const auto json = directory / "stats.json";
+    const auto result =
+        runRaytrace({defaultScene, (directory / "out.png").string(), "--backend", "cpu", "--spp",
+                     "adaptive", "--adaptive-threshold", "2", "--stats", "--stats-json", json.string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.out.find("spp adaptive"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("pixels refined"), std::string::npos) << result.out;
+    const auto stats = nlohmann::json::parse(test::readText(json));
+    EXPECT_GT(std::uint64_t(stats["refined_pixels"]), 0u);
+    EXPECT_GT(std::uint64_t(stats["primary_rays"]), 640u * 480u);
 }
 
 struct Refusal {
@@ -126,6 +159,11 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{{"{dir}/missing.txt", "{out}"}, 2, "missing.txt"},
         Refusal{{"{dir}/bad.txt", "{out}"}, 2, "bad.txt:1: Scene: unsupported version 2.0"},
         Refusal{{defaultScene, "{out}", "--method", "magic"}, 2, "unknown method 'magic'"},
+        Refusal{{defaultScene, "{out}", "--spp", "5"}, 2, "--spp 5: not a square"},
+        Refusal{{defaultScene, "{out}", "--spp", "4096"}, 2, "at most 1024"},
+        Refusal{{defaultScene, "{out}", "--adaptive-threshold", "3"}, 2, "goes with --spp adaptive"},
+        Refusal{{defaultScene, "{out}", "--spp", "adaptive", "--adaptive-threshold", "-1"}, 2,
+                "0 ... 255"},
         Refusal{{defaultScene, "{out}", "--backend", "fpga"}, 2, "fpga"},
         Refusal{{defaultScene, "{dir}/out.jpg"}, 2, "write .tga or .png"},
         Refusal{{defaultScene, "{out}", "--device", "9"}, 2, "--device 9"},

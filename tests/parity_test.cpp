@@ -1,5 +1,7 @@
 // The GPU kernel against its CPU twin (host/cpu/): the same bytes on lavapipe, for the default
-// scene and for random scenes of 1 ... 256 spheres at sizes that do not divide the workgroup.
+// scene and for random scenes of 1 ... 256 spheres at sizes that do not divide the workgroup,
+// at every sampling: fixed grids and adaptive, in one tile and in many.
+#include "method.h"
 #include "scene/parse.h"
 #include "scene/random_scene.h"
 #include "support.h"
@@ -49,6 +51,98 @@ INSTANTIATE_TEST_SUITE_P(
         return "seed" + std::to_string(c.seed) + "_" + std::to_string(c.spheres) + "spheres_" +
                std::to_string(c.width) + "x" + std::to_string(c.height);
     });
+
+struct SamplingCase {
+    std::string spp;
+    float threshold;  // adaptive only
+    RandomCase scene;
+    std::string method = "seed";
+    friend void PrintTo(const SamplingCase& c, std::ostream* out) {
+        *out << c.method << ", spp " << c.spp << ", ";
+        PrintTo(c.scene, out);
+    }
+};
+
+Scene sceneFor(const RandomCase& c) {
+    if (c.seed == 0) return loadScene(test::sourceDirectory() / "scenes/codermind.txt");
+    return randomScene({.seed = c.seed, .spheres = c.spheres, .width = c.width, .height = c.height});
+}
+
+RenderSettings settingsFor(const SamplingCase& c) {
+    RenderSettings settings{.method = methodFromName(c.method), .sampling = samplingFromName(c.spp)};
+    if (settings.sampling.adaptive) settings.sampling.threshold = c.threshold;
+    return settings;
+}
+
+class SamplingParity : public testing::TestWithParam<SamplingCase> {};
+
+TEST_P(SamplingParity, GpuEqualsCpuAndCountsTheSameRays) {
+    const SamplingCase c = GetParam();
+    const Scene scene = sceneFor(c.scene);
+    RenderReport gpuReport, cpuReport;
+    const Image gpuImage = test::gpu().render(scene, settingsFor(c), gpuReport);
+    const Image cpuImage = test::cpu().render(scene, settingsFor(c), cpuReport);
+    test::expectParity(gpuImage, cpuImage, scene.source + " " + c.method + " spp " + c.spp);
+    EXPECT_EQ(gpuReport.notes, cpuReport.notes);  // auto: the same pixels traced in double
+    if (test::onLavapipe()) {
+        EXPECT_EQ(gpuReport.primaryRays, cpuReport.primaryRays);
+        EXPECT_EQ(gpuReport.refinedPixels, cpuReport.refinedPixels);
+    }
+    if (settingsFor(c).sampling.adaptive) {
+        EXPECT_GT(cpuReport.refinedPixels, 0u);
+    }
+}
+
+// seed 0 is the default scene: float is unsure of 540 of its pixels (docs/accuracy.md), which
+// auto traces again in double, every sample of them. Threshold 1 refines many pixels, so that
+// most reach 9 x 9.
+INSTANTIATE_TEST_SUITE_P(
+    Methods, SamplingParity,
+    testing::Values(SamplingCase{"4", 0, {0, 3, 640, 480}, "robust"},
+                    SamplingCase{"adaptive", 8, {0, 3, 640, 480}, "robust"},
+                    SamplingCase{"4", 0, {0, 3, 640, 480}, "double"},
+                    SamplingCase{"adaptive", 8, {0, 3, 640, 480}, "double"},
+                    SamplingCase{"4", 0, {0, 3, 640, 480}, "auto"},
+                    SamplingCase{"adaptive", 8, {0, 3, 640, 480}, "auto"},
+                    SamplingCase{"9", 0, {14, 24, 96, 64}, "auto"},
+                    SamplingCase{"adaptive", 1, {14, 24, 96, 64}, "auto"}),
+    [](const testing::TestParamInfo<SamplingCase>& info) {
+        return "case" + std::to_string(info.index) + "_" + info.param.method + "_spp" + info.param.spp;
+    });
+
+INSTANTIATE_TEST_SUITE_P(
+    Samplings, SamplingParity,
+    testing::Values(SamplingCase{"4", 0, {0, 3, 640, 480}},
+                    SamplingCase{"adaptive", 8, {0, 3, 640, 480}},
+                    SamplingCase{"4", 0, {11, 16, 97, 61}}, SamplingCase{"9", 0, {11, 16, 97, 61}},
+                    SamplingCase{"16", 0, {11, 16, 97, 61}},
+                    SamplingCase{"64", 0, {11, 16, 97, 61}},
+                    SamplingCase{"adaptive", 8, {11, 16, 97, 61}},
+                    SamplingCase{"adaptive", 1, {12, 128, 160, 120}}),
+    [](const testing::TestParamInfo<SamplingCase>& info) {
+        return "case" + std::to_string(info.index) + "_spp" + info.param.spp;
+    });
+
+// Dispatches of at most 1000 items: tiles of 97 x 10 pixels and the refine list in chunks of
+// 970 entries give the very image of one tile and of the CPU.
+TEST(SamplingParity, SmallTilesAndListChunksGiveTheSameImage) {
+    const std::unique_ptr<Backend> tiled =
+        makeBackend({.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 1000});
+    const Scene scene = randomScene({.seed = 13, .spheres = 32, .width = 97, .height = 61});
+    for (const char* spp : {"4", "adaptive"}) {
+        const RenderSettings settings{.sampling = samplingFromName(spp)};
+        RenderReport tiledReport, wholeReport, cpuReport;
+        const Image tiledImage = tiled->render(scene, settings, tiledReport);
+        test::expectParity(tiledImage, test::cpu().render(scene, settings, cpuReport),
+                           std::string("tiled, spp ") + spp);
+        EXPECT_EQ(tiledImage, test::gpu().render(scene, settings, wholeReport)) << spp;
+        EXPECT_EQ(tiledReport.primaryRays, wholeReport.primaryRays);
+        EXPECT_EQ(tiledReport.refinedPixels, wholeReport.refinedPixels);
+        if (settings.sampling.adaptive) {
+            EXPECT_GT(tiledReport.refinedPixels, 970u);  // more than one chunk
+        }
+    }
+}
 
 }  // namespace
 }  // namespace rt

@@ -71,12 +71,26 @@ TEST_F(PreviewStateTest, TheMethodGoesRoundAllMethods) {
     EXPECT_EQ(state.settings().method, allMethods().front().method);
 }
 
-TEST_F(PreviewStateTest, SamplesPerPixelDoNotChangeWithoutSupersampling) {
+TEST_F(PreviewStateTest, PlusAndMinusStepThroughTheSamplingsAndStopAtTheEnds) {
     PreviewState state(path, {}, BackendKind::gpu);
-    EXPECT_FALSE(state.changeSamples(+1));
-    EXPECT_FALSE(state.changeSamples(-1));
     state.rendered(1);
-    EXPECT_NE(state.title().find("| 1 spp |"), std::string::npos);
+    EXPECT_FALSE(state.changeSamples(-1));  // one ray is the fewest
+    std::vector<std::string> titles;
+    while (state.changeSamples(+1)) titles.push_back(state.title());
+    ASSERT_EQ(titles.size(), 6u);
+    EXPECT_NE(titles[0].find("| adaptive |"), std::string::npos) << titles[0];
+    EXPECT_NE(titles[1].find("| 4 spp |"), std::string::npos) << titles[1];
+    EXPECT_NE(titles[5].find("| 1024 spp |"), std::string::npos) << titles[5];
+    EXPECT_EQ(state.settings().sampling, Sampling{.gridSize = 32});
+    for (int i = 0; i < 6; ++i) EXPECT_TRUE(state.changeSamples(-1));
+    EXPECT_EQ(state.settings().sampling, Sampling{.gridSize = 1});
+}
+
+TEST_F(PreviewStateTest, AnAdaptiveThresholdFromTheCommandLineStays) {
+    PreviewState state(path, {.sampling = {.adaptive = true, .threshold = 3}}, BackendKind::gpu);
+    EXPECT_TRUE(state.changeSamples(+1));
+    EXPECT_TRUE(state.changeSamples(-1));
+    EXPECT_EQ(state.settings().sampling, (Sampling{.adaptive = true, .threshold = 3}));
 }
 
 }  // namespace

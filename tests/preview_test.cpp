@@ -231,7 +231,11 @@ TEST_F(Preview, KeysSwitchTheBackendSaveTheImageAndQuit) {
     window.key("m");
     EXPECT_TRUE(printed("method seed: "));
     window.key("plus");
-    EXPECT_TRUE(printed("supersampling is not available in this build"));
+    EXPECT_TRUE(titleHas(window, "| adaptive |"));
+    window.key("minus");
+    EXPECT_TRUE(titleHas(window, "| 1 spp |"));
+    window.key("minus");
+    EXPECT_TRUE(printed("already one sample per pixel"));
     window.key("F1");
     EXPECT_TRUE(printed("Esc, Q  quit"));
     quitWith(window, "Escape");

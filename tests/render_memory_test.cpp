@@ -17,13 +17,25 @@ Scene sized(int width, int height) {
     return scene;
 }
 
-TEST(RenderMemory, CountsTheImageTheWriterAndTheGpuTile) {
-    // 3 bytes a pixel, a 1 MiB TGA band, a GPU tile of 4 bytes a pixel (at most 4 Mi pixels).
-    EXPECT_EQ(renderMemoryBytes(sized(100, 10), ImageFormat::tga), 3000u + (1u << 20) + 4000u);
+TEST(RenderMemory, CountsTheImageTheWriterTheGpuTileAndTheFlags) {
+    // 3 bytes a pixel, a 1 MiB TGA band, a GPU tile of 4 bytes a pixel (at most 4 Mi pixels),
+    // a byte of flags a pixel.
+    EXPECT_EQ(renderMemoryBytes(sized(100, 10), ImageFormat::tga), 3000u + (1u << 20) + 4000u + 1000u);
     // stb's PNG encoder: a filtered copy and its compressed output, about twice the image.
-    EXPECT_EQ(renderMemoryBytes(sized(100, 10), ImageFormat::png), 9000u + 4000u);
+    EXPECT_EQ(renderMemoryBytes(sized(100, 10), ImageFormat::png), 9000u + 4000u + 1000u);
     EXPECT_EQ(renderMemoryBytes(sized(65535, 65535), ImageFormat::tga),
-              3ull * 65535 * 65535 + (1u << 20) + (16u << 20));
+              4ull * 65535 * 65535 + (1u << 20) + (16u << 20));
+}
+
+TEST(RenderMemory, CountsTheSumsOfSamplesAndAdaptiveSamplingsLists) {
+    const Scene scene = sized(2000, 1000);
+    const auto one = renderMemoryBytes(scene, ImageFormat::tga);
+    EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {.gridSize = 1}), one);
+    // 96 bytes a running sum (in double), for at most 1 Mi items at a time.
+    EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {.gridSize = 4}) - one, 96u << 20);
+    // Adaptive: the sums, the refined copy (3 bytes a pixel) and the list (13 at most).
+    EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {.adaptive = true}) - one,
+              (96u << 20) + 16u * 2000 * 1000);
 }
 
 TEST(RenderMemory, CountsTheScene) {
@@ -43,9 +55,9 @@ TEST(RenderMemory, RefusesMoreThanTheLimitNamingTheLineOfTheSize) {
         FAIL() << "accepted";
     } catch (const InputError& error) {
         EXPECT_EQ(std::string(error.what()),
-                  "scene.txt:5: the 1000 x 1000 image needs about 7.7 MiB (" +
+                  "scene.txt:5: the 1000 x 1000 image needs about 8.6 MiB (" +
                       std::to_string(needed) + " bytes) to render and write as TGA, more than "
-                      "--max-memory 7.7 MiB allows; render it smaller or raise --max-memory");
+                      "--max-memory 8.6 MiB allows; render it smaller or raise --max-memory");
     }
 }
 

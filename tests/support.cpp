@@ -171,6 +171,12 @@ ProcessResult runRaytraceThrough(const std::vector<std::string>& wrapper,
     return Process(argv).wait();
 }
 
+ProcessResult runProgram(const std::string& program, const std::vector<std::string>& arguments) {
+    std::vector<std::string> argv{program};
+    argv.insert(argv.end(), arguments.begin(), arguments.end());
+    return Process(argv).wait();
+}
+
 bool waitUntil(const std::function<bool()>& condition, double seconds) {
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -190,6 +196,40 @@ void addToFuzzCorpus(std::string_view text) {
     char name[32];
     std::snprintf(name, sizeof name, "test-%016zx", std::hash<std::string_view>{}(text));
     std::ofstream(std::filesystem::path(corpus) / name, std::ios::binary) << text;
+}
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+            fields.back() += '"';
+            ++i;
+        } else if (c == '"') {
+            quoted = !quoted;
+        } else if (c == ',' && !quoted) {
+            fields.emplace_back();
+        } else {
+            fields.back() += c;
+        }
+    }
+    return fields;
+}
+
+std::string joinCsvLine(const std::vector<std::string>& fields) {
+    std::string line;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (i) line += ',';
+        if (fields[i].find_first_of(",\"") == std::string::npos) {
+            line += fields[i];
+            continue;
+        }
+        line += '"';
+        for (char c : fields[i]) line += c == '"' ? std::string("\"\"") : std::string(1, c);
+        line += '"';
+    }
+    return line;
 }
 
 }  // namespace rt::test

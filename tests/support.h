@@ -85,6 +85,8 @@ std::vector<std::string> raytraceCommand(const std::vector<std::string>& argumen
 // {"/bin/sh", "-c", "ulimit -f 100 && exec \"$0\" \"$@\""}.
 ProcessResult runRaytraceThrough(const std::vector<std::string>& wrapper,
                                  const std::vector<std::string>& arguments);
+// Runs any program (an absolute path) with these arguments and waits for it.
+ProcessResult runProgram(const std::string& program, const std::vector<std::string>& arguments);
 
 // Checks `condition` every 50 ms until it holds or `seconds` have passed (they are many: the
 // machine may be loaded, and a condition that holds returns at once). True if it held.
@@ -95,5 +97,8 @@ std::filesystem::path sourceDirectory();
 // Where RT_FUZZ_CORPUS names a folder (the SceneFuzz.seedCorpus test), writes `text` there as
 // one seed input of scene-fuzz; otherwise does nothing. Texts over 64 KiB are left out.
 void addToFuzzCorpus(std::string_view text);
+// One line of a CSV file as raytrace-bench writes it (RFC 4180 quoting), and back.
+std::vector<std::string> splitCsvLine(const std::string& line);
+std::string joinCsvLine(const std::vector<std::string>& fields);
 
 }  // namespace rt::test

@@ -48,5 +48,20 @@ TEST(ThoroughValidation, RendersAgainOnTheSameBackend) {
     renderBoth(scene, "again");
 }
 
+// Supersampling: dispatches that add to running sums one after another in one submission,
+// the refine pass's pixel list, and auto's second pass over a list in double, with samples.
+TEST(ThoroughValidation, SamplesSumsAndPixelLists) {
+    const Scene scene = randomScene({.seed = 7, .spheres = 10, .width = 64, .height = 48});
+    for (const char* method : {"seed", "auto"})
+        for (const char* spp : {"4", "adaptive"}) {
+            const RenderSettings settings{.method = methodFromName(method),
+                                          .sampling = samplingFromName(spp)};
+            RenderReport gpuReport, cpuReport;
+            test::expectParity(thorough().render(scene, settings, gpuReport),
+                               test::cpu().render(scene, settings, cpuReport),
+                               std::string(method) + " spp " + spp);
+        }
+}
+
 }  // namespace
 }  // namespace rt

@@ -7,6 +7,7 @@
 #include "image/write_image.h"
 #include "method.h"
 #include "preview/preview.h"
+#include "supersampling.h"
 #include "render_memory.h"
 #include "scene/parse.h"
 #include "timer.h"
@@ -16,6 +17,7 @@
 
 #include <iostream>
 #include <map>
+#include <optional>
 
 namespace {
 
@@ -26,6 +28,8 @@ struct Options {
     std::string output;
     BackendOptions backend;
     std::string method = "auto";
+    std::string spp = "1";
+    std::optional<float> threshold;
     bool listDevices = false;
     bool stats = false;
     std::string statsJson;
@@ -40,6 +44,17 @@ void listDevicesTo(std::ostream& out) {
             << ", " << d.driver << (d.float64 ? ", float64" : "") << ")\n";
 }
 
+Sampling samplingOf(const Options& options) {
+    Sampling sampling = samplingFromName(options.spp);
+    if (options.threshold) {
+        if (!sampling.adaptive) throw InputError("--adaptive-threshold goes with --spp adaptive");
+        if (!(*options.threshold >= 0 && *options.threshold <= 255))
+            throw InputError("--adaptive-threshold: give 0 ... 255 steps");
+        sampling.threshold = *options.threshold;
+    }
+    return sampling;
+}
+
 // OUTPUT, if given, is where the S key saves (and chooses the format); else SCENE's name as
 // a PNG in the current folder.
 void runPreviewOf(const Options& options) {
@@ -51,7 +66,7 @@ void runPreviewOf(const Options& options) {
     imageFormatFor(saveAs);  // an unknown extension is refused now, not at the first S
     runPreview({.scene = options.scene,
                 .saveAs = saveAs,
-                .settings = {.method = methodFromName(options.method)},
+                .settings = {.method = methodFromName(options.method), .sampling = samplingOf(options)},
                 .backend = options.backend,
                 .frames = options.frames});
 }
@@ -71,13 +86,15 @@ int run(const Options& options) {
     const Timer total;
     RunStats stats;
     const Method method = methodFromName(options.method);
+    const Sampling sampling = samplingOf(options);
     const ImageFormat format = imageFormatFor(options.output);
 
     const Timer sceneTimer;
     const Scene scene = loadScene(options.scene);
     for (const std::string& warning : scene.warnings) std::cerr << "warning: " << warning << '\n';
     checkImageFits(format, scene.width, scene.height);
-    checkRenderMemory(scene, format, options.maxMemory ? options.maxMemory : physicalMemoryBytes());
+    checkRenderMemory(scene, format, options.maxMemory ? options.maxMemory : physicalMemoryBytes(),
+                      sampling);
     stats.scene = sceneTimer.milliseconds();
 
     // Opened before the render: an unwritable destination fails now, not after it.
@@ -87,7 +104,8 @@ int run(const Options& options) {
     const std::unique_ptr<Backend> backend = makeBackend(options.backend);
     stats.setup = setupTimer.milliseconds();
 
-    const Image image = backend->render(scene, {.method = method}, stats.report);
+    const Image image =
+        backend->render(scene, {.method = method, .sampling = sampling}, stats.report);
 
     const Timer writeTimer;
     writeImage(image, format, file);
@@ -99,6 +117,7 @@ int run(const Options& options) {
     stats.driver = backend->driverName();
     stats.backend = backend->name();
     stats.method = std::string(methodInfo(method).name);
+    stats.spp = samplingName(sampling);
     stats.width = scene.width;
     stats.height = scene.height;
     stats.spheres = scene.spheres.size();
@@ -128,6 +147,13 @@ int main(int argc, char** argv) {
         ->transform(CLI::CheckedTransformer(backends));
     app.add_option("--method", options.method, "how to trace: " + methodNames())
         ->capture_default_str();
+    app.add_option("--spp", options.spp,
+                   "samples per pixel: a square (1, 4, 16 ... 1024) on a stratified grid, or "
+                   "adaptive")
+        ->capture_default_str();
+    app.add_option("--adaptive-threshold", options.threshold,
+                   "--spp adaptive: steps neighbours may differ by before a pixel gets more "
+                   "samples (default " + std::to_string(int(Sampling{}.threshold)) + ")");
     app.add_option("--device", options.backend.device,
                    "GPU to use: an index or part of a name from --list-devices");
     app.add_flag("--list-devices", options.listDevices, "list the Vulkan devices and exit");

@@ -20,12 +20,17 @@ std::string row(const char* phase, double ms) {
 }  // namespace
 
 void printStats(const RunStats& s, std::ostream& out) {
+    const double pixels = double(s.width) * double(s.height);
     out << "device    " << s.device << " (" << s.driver << ")\n"
-        << "render    " << s.backend << ", method " << s.method << ", " << s.width << " x "
-        << s.height << ", " << s.spheres << " spheres, " << s.lights << " lights\n"
+        << "render    " << s.backend << ", method " << s.method << ", spp " << s.spp << ", "
+        << s.width << " x " << s.height << ", " << s.spheres << " spheres, " << s.lights
+        << " lights\n"
+        << "rays      " << s.report.primaryRays << " primary ("
+        << (pixels > 0 ? double(s.report.primaryRays) / pixels : 0) << " a pixel), "
+        << s.report.refinedPixels << " pixels refined\n"
         << row("scene", s.scene) << row("setup", s.setup) << row("pipeline", s.report.pipelineMs)
-        << row("render", s.report.renderMs) << row("readback", s.report.readbackMs)
-        << row("write", s.write) << row("total", s.total);
+        << row("render", s.report.renderMs) << row("  trace", s.report.traceMs)
+        << row("readback", s.report.readbackMs) << row("write", s.write) << row("total", s.total);
     for (const std::string& note : s.report.notes) out << "note      " << note << '\n';
 }
 
@@ -34,11 +39,14 @@ void writeStatsJson(const RunStats& s, const std::filesystem::path& path) {
         {"device", s.device},   {"driver", s.driver}, {"backend", s.backend},
         {"method", s.method},   {"width", s.width},   {"height", s.height},
         {"spheres", s.spheres}, {"lights", s.lights}, {"notes", s.report.notes},
+        {"spp", s.spp},         {"primary_rays", s.report.primaryRays},
+        {"refined_pixels", s.report.refinedPixels},
         {"ms",
          {{"scene", s.scene},
           {"setup", s.setup},
           {"pipeline", s.report.pipelineMs},
           {"render", s.report.renderMs},
+          {"trace", s.report.traceMs},
           {"readback", s.report.readbackMs},
           {"write", s.write},
           {"total", s.total}}},

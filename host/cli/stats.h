@@ -10,7 +10,7 @@
 namespace rt {
 
 struct RunStats {
-    std::string device, driver, backend, method;
+    std::string device, driver, backend, method, spp;
     int width = 0, height = 0;
     std::size_t spheres = 0, lights = 0;
     double scene = 0, setup = 0;

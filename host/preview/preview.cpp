@@ -75,7 +75,9 @@ void handle(Action action, PreviewState& state, Pending& pending, Window& window
         if (state.changeSamples(action == Action::moreSamples ? 1 : -1))
             pending.render = true;
         else
-            std::cout << "supersampling is not available in this build" << std::endl;
+            std::cout << (action == Action::moreSamples ? "already the most samples per pixel"
+                                                        : "already one sample per pixel")
+                      << std::endl;
         break;
     case Action::save:
         if (!shown.pixels.empty()) save(shown, options.saveAs);

@@ -5,6 +5,7 @@
 #include "scene/parse.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <iostream>
 
@@ -12,10 +13,19 @@ namespace rt {
 
 namespace {
 
-// Supersampling arrives with RenderSettings::samplesPerPixel (the speed/accuracy work); until
-// then every render takes one sample per pixel. This and changeSamples() are the two places
-// that change then.
-int samplesPerPixel(const RenderSettings&) { return 1; }
+// What + and - step through, cheapest first: adaptive sampling costs little more than one
+// ray where the image has few edges, and far less than four.
+const std::array<Sampling, 7> ladder{Sampling{.gridSize = 1}, Sampling{.adaptive = true},
+                                     Sampling{.gridSize = 2},  Sampling{.gridSize = 4},
+                                     Sampling{.gridSize = 8},  Sampling{.gridSize = 16},
+                                     Sampling{.gridSize = 32}};
+
+std::size_t rung(const Sampling& s) {
+    for (std::size_t i = 0; i < ladder.size(); ++i)
+        if (ladder[i].adaptive == s.adaptive && (s.adaptive || ladder[i].gridSize >= s.gridSize))
+            return i;
+    return ladder.size() - 1;
+}
 
 Scene loadReportingWarnings(const std::filesystem::path& path) {
     Scene scene = loadScene(path);
@@ -55,14 +65,22 @@ void PreviewState::switchBackend() {
     backend_ = backend_ == BackendKind::gpu ? BackendKind::cpu : BackendKind::gpu;
 }
 
-bool PreviewState::changeSamples(int) { return false; }
+bool PreviewState::changeSamples(int direction) {
+    const std::size_t at = rung(settings_.sampling);
+    if ((direction < 0 && at == 0) || (direction > 0 && at + 1 == ladder.size())) return false;
+    const float threshold = settings_.sampling.threshold;  // a --adaptive-threshold stays
+    settings_.sampling = ladder[direction < 0 ? at - 1 : at + 1];
+    settings_.sampling.threshold = threshold;
+    return true;
+}
 
 std::string PreviewState::title() const {
     std::string title = scenePath_.filename().string();
     if (!error_.empty()) title += " | error: " + error_;
     title += " | " + std::string(methodInfo(settings_.method).name);
     title += backend_ == BackendKind::gpu ? " | gpu" : " | cpu";
-    title += " | " + std::to_string(samplesPerPixel(settings_)) + " spp";
+    title += settings_.sampling.adaptive ? std::string(" | adaptive")
+                                         : " | " + samplingName(settings_.sampling) + " spp";
     if (renderMs_) {
         char milliseconds[32];
         std::snprintf(milliseconds, sizeof milliseconds, " | %.1f ms", *renderMs_);

@@ -24,7 +24,8 @@ public:
 
     void cycleMethod();    // the next of allMethods(), round
     void switchBackend();  // GPU <-> CPU
-    // + / -: more or fewer samples per pixel. False where the build has no supersampling.
+    // + / -: the next sampling up or down 1, adaptive, 4, 16 ... 1024 samples per pixel.
+    // False at either end.
     bool changeSamples(int direction);
     void rendering() { renderMs_.reset(); }
     void rendered(double milliseconds) { renderMs_ = milliseconds; }
@@ -34,7 +35,7 @@ public:
     const RenderSettings& settings() const { return settings_; }
     BackendKind backend() const { return backend_; }
     const std::string& error() const { return error_; }
-    // "codermind.txt | seed | gpu | 1 spp | 12.3 ms", with "error: ..." after the file name
+    // "codermind.txt | seed | gpu | 1 spp | 12.3 ms" ("adaptive" for its spp), with "error: ..." after the file name
     // while the file on disk is broken, and "rendering" while a render runs.
     std::string title() const;
 

@@ -18,7 +18,9 @@ class Context;
 std::unique_ptr<Backend> makeGpuBackend(const BackendOptions& options);
 vulkan::ValidationLevel validationLevel(const BackendOptions& options);
 
-// On a context it shares: the preview traces and presents on one device.
-std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<vulkan::Context> context);
+// On a context it shares: the preview traces and presents on one device. maxTilePixels as
+// BackendOptions has it.
+std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<vulkan::Context> context,
+                                        int maxTilePixels = 0);
 
 }  // namespace rt

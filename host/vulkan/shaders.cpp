@@ -2,7 +2,6 @@
 
 #include <cstdint>
 
-#include "traceDoubleListSpv.spv.h"
 #include "traceDoubleSpv.spv.h"
 #include "traceRobustSpv.spv.h"
 #include "traceSeedSpv.spv.h"
@@ -14,13 +13,12 @@ std::span<const std::uint32_t> kernelSpirv(Kernel kernel) {
     case Kernel::seed: return traceSeedSpv;
     case Kernel::robust: return traceRobustSpv;
     case Kernel::float64: return traceDoubleSpv;
-    case Kernel::float64List: return traceDoubleListSpv;
     }
     return {};
 }
 
 bool kernelNeedsFloat64(Kernel kernel) {
-    return kernel == Kernel::float64 || kernel == Kernel::float64List;
+    return kernel == Kernel::float64;
 }
 
 }  // namespace rt::vulkan

@@ -6,11 +6,12 @@
 
 namespace rt::vulkan {
 
+// Each traces the pixels of a tile or of a pixel list (auto's second pass, adaptive sampling's
+// refine pass), one sample a dispatch.
 enum class Kernel {
-    seed,        // the tutorial
-    robust,      // the reference semantics in float, flagging uncertain pixels
-    float64,     // the reference semantics in double
-    float64List  // the same, over a list of pixels (auto's second pass)
+    seed,    // the tutorial
+    robust,  // the reference semantics in float, flagging uncertain pixels
+    float64  // the reference semantics in double
 };
 
 std::span<const std::uint32_t> kernelSpirv(Kernel kernel);

@@ -10,7 +10,8 @@ namespace {
 
 vk::raii::DescriptorSetLayout createSetLayout(const Context& context) {
     const std::array numbers{RT_BINDING_SPHERES, RT_BINDING_MATERIALS, RT_BINDING_LIGHTS,
-                             RT_BINDING_PIXELS, RT_BINDING_PIXEL_LIST};
+                             RT_BINDING_PIXELS,  RT_BINDING_PIXEL_LIST, RT_BINDING_COUNTERS,
+                             RT_BINDING_SUMS};
     std::array<vk::DescriptorSetLayoutBinding, numbers.size()> bindings;
     for (std::size_t i = 0; i < bindings.size(); ++i)
         bindings[i] = vk::DescriptorSetLayoutBinding{.binding = std::uint32_t(numbers[i]),

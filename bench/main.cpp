@@ -1,0 +1,127 @@
+// raytrace-bench: renders scenes x peers x methods x samplings in this process and writes
+// DIR/results.csv for bench/plot.py. Where exceptions become exit codes.
+#include "errors.h"
+#include "image/atomic_file.h"
+#include "image/temporary_files.h"
+#include "peers.h"
+#include "plan.h"
+#include "progress.h"
+#include "results_csv.h"
+#include "runner.h"
+#include "summary.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <unistd.h>
+
+namespace {
+
+using namespace rt;
+using namespace rt::bench;
+
+struct Options {
+    std::filesystem::path out;
+    std::string plan = "full";
+    bool quick = false;
+    std::vector<std::string> peers{"gpu", "cpu"};
+    PeerOptions peer;
+    double maxCaseMinutes = 6;
+    std::filesystem::path scenes = RT_SOURCE_DIR "/scenes";
+};
+
+std::string label(const Plan& plan, const BenchCase& c) {
+    return plan.scenes[c.scene].name + " " + c.peer + " " + std::string(methodInfo(c.method).name) +
+           " spp " + samplingName(c.sampling) +
+           (c.sampling.adaptive ? " @" + std::to_string(int(c.sampling.threshold)) : "");
+}
+
+int run(Options options) {
+    if (options.quick) options.plan = "quick";
+    const Plan plan = makePlan(options.plan, options.peers, options.scenes);
+    std::error_code error;
+    std::filesystem::create_directories(options.out, error);
+    if (error) throw InputError(options.out.string() + ": cannot create the folder: " + error.message());
+    AtomicFile csv(options.out / "results.csv");  // an unwritable folder fails now, not at the end
+
+    Runner runner(plan, options.peer);
+    std::cerr << "raytrace-bench: plan " << plan.name << ", calibrating on a probe scene...\n";
+    runner.calibrate();
+    std::vector<BenchCase> cases;
+    std::vector<double> estimates;
+    double total = 0;
+    for (const BenchCase& c : plan.cases) {
+        const double estimate = runner.estimateSeconds(c);
+        // The references are never skipped: every error depends on them.
+        if (estimate > options.maxCaseMinutes * 60 && c.group != std::string(groupReference) &&
+            !(c.peer == referencePeer && c.method == referenceMethod())) {
+            std::cerr << "skipping " << label(plan, c) << ": estimated " << minutesAndSeconds(estimate)
+                      << " > --max-case-minutes " << options.maxCaseMinutes << "\n";
+            continue;
+        }
+        cases.push_back(c);
+        estimates.push_back(estimate);
+        total += estimate;
+    }
+    std::cerr << "raytrace-bench: " << cases.size() << " cases, estimated " << minutesAndSeconds(total)
+              << " (minutes:seconds)\n";
+
+    const RunInfo info = describeRun(plan.name);
+    const std::string header = csvHeader();
+    csv.write(std::as_bytes(std::span(header)));
+    Progress progress(cases.size(), total, std::cerr, isatty(STDERR_FILENO));
+    std::vector<Measurement> measurements;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        progress.begin(label(plan, cases[i]), estimates[i]);
+        const auto start = std::chrono::steady_clock::now();
+        measurements.push_back(runner.run(cases[i]));
+        progress.end(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        const std::string row = csvRow(info, plan, measurements.back());
+        csv.write(std::as_bytes(std::span(row)));
+    }
+    progress.finish();
+    csv.commit();
+    printSummary(plan, measurements, std::cout);
+    std::cout << "wrote " << (options.out / "results.csv").string() << "\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    installSignalCleanup();
+    CLI::App app{"Measures render time against accuracy for every peer, method and sampling, "
+                 "and writes DIR/results.csv for bench/plot.py.",
+                 "raytrace-bench"};
+    app.footer("Exit codes: 0 done, 1 runtime failure, 2 bad input.");
+    Options options;
+    app.add_option("--out", options.out, "folder for results.csv")->required();
+    app.add_flag("--quick", options.quick, "a small subset that finishes in under a minute");
+    app.add_option("--plan", options.plan, "full, quick or smoke (seconds: what the tests run)")
+        ->capture_default_str();
+    app.add_option("--peers", options.peers, "what to compare (gpu, cpu)")->delimiter(',')
+        ->capture_default_str();
+    app.add_option("--device", options.peer.device, "GPU, as raytrace --device takes it");
+    app.add_option("--threads", options.peer.threads, "CPU backend threads (default: all cores)");
+    app.add_flag("--validate", options.peer.validation, "Khronos validation layer on the GPU");
+    app.add_option("--max-case-minutes", options.maxCaseMinutes,
+                   "skip a case estimated to take longer (never a reference)")
+        ->capture_default_str();
+    app.add_option("--scenes", options.scenes, "the folder holding codermind.txt")
+        ->capture_default_str();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : exitInputError;
+    }
+    try {
+        return run(options);
+    } catch (const InputError& e) {
+        std::cerr << "raytrace-bench: " << e.what() << '\n';
+        return exitInputError;
+    } catch (const std::exception& e) {
+        std::cerr << "raytrace-bench: " << e.what() << '\n';
+        return exitRuntimeError;
+    }
+}

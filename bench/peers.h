@@ -1,0 +1,36 @@
+// What raytrace-bench compares: each peer is a way to render (a backend of this program, or
+// later another ray tracer wrapped as a Backend). Adding a peer adds one row to allPeers().
+#pragma once
+
+#include "backend.h"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rt::bench {
+
+struct PeerOptions {
+    std::optional<std::string> device;  // the GPU, as raytrace --device takes it
+    unsigned threads = 0;               // CPU threads; 0: every core
+    bool validation = false;
+};
+
+struct Peer {
+    std::string name;
+    std::string summary;
+    std::function<std::unique_ptr<Backend>(const PeerOptions&)> make;
+    // The threads it computes on, for the CSV; 0 where that is not known (a real GPU).
+    std::function<unsigned(const Backend&, const PeerOptions&)> threads;
+};
+
+const std::vector<Peer>& allPeers();
+const Peer& peerNamed(const std::string& name);  // InputError listing the known names
+
+// Whose images every error is measured against: the CPU backend, whose arithmetic is the
+// C++ compiler's and so the same on every machine.
+inline constexpr const char* referencePeer = "cpu";
+
+}  // namespace rt::bench

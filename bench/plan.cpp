@@ -1,0 +1,151 @@
+#include "plan.h"
+
+#include "errors.h"
+#include "peers.h"
+#include "scene/parse.h"
+#include "scene/random_scene.h"
+
+namespace rt::bench {
+
+namespace {
+
+struct Size {
+    int width, height;
+};
+
+// What a plan measures; the three plans differ only in these numbers.
+struct Spec {
+    bool defaultScene;              // scenes/codermind.txt
+    std::vector<int> headlineSpheres;  // random scenes at headlineSize
+    Size headlineSize;
+    std::vector<int> grids;         // fixed samplings: grid sizes; adaptive is always added
+    std::vector<float> thresholds;  // adaptive's threshold, swept with the reference method
+                                    // on the reference peer: sampling error alone
+    int referenceGrid;
+    std::vector<int> sphereCounts;  // the sphere-count scaling, at scalingSize
+    Size scalingSize;
+    std::vector<Size> sizes;        // the image-size scaling, with scalingSpheres
+    int scalingSpheres;
+    RepeatRule repeat;
+};
+
+Spec specFor(const std::string& name) {
+    if (name == "full")
+        return {.defaultScene = true,
+                .headlineSpheres = {512},
+                .headlineSize = {640, 480},
+                .grids = {1, 2, 4, 8},
+                .thresholds = {1, 2, 4, 8, 16, 32},
+                .referenceGrid = maxGridSize,
+                .sphereCounts = {1, 4, 16, 64, 256, 1024, 4096},
+                .scalingSize = {640, 480},
+                .sizes = {{160, 120}, {320, 240}, {640, 480}, {1280, 720}, {1920, 1080}, {3840, 2160}},
+                .scalingSpheres = 64,
+                .repeat = {.minRuns = 1, .minSeconds = 2, .maxRuns = 15}};
+    if (name == "quick")
+        return {.defaultScene = true,
+                .headlineSpheres = {},
+                .headlineSize = {160, 120},
+                .grids = {1, 2},
+                .thresholds = {8, 16},
+                .referenceGrid = 16,
+                .sphereCounts = {1, 16, 128},
+                .scalingSize = {160, 120},
+                .sizes = {{160, 120}, {320, 240}},
+                .scalingSpheres = 16,
+                .repeat = {.minRuns = 1, .minSeconds = 0.2, .maxRuns = 3}};
+    if (name == "smoke")
+        return {.defaultScene = false,
+                .headlineSpheres = {8},
+                .headlineSize = {48, 32},
+                .grids = {1, 2},
+                .thresholds = {8},
+                .referenceGrid = 4,
+                .sphereCounts = {1, 8},
+                .scalingSize = {48, 32},
+                .sizes = {{32, 24}, {48, 32}},
+                .scalingSpheres = 8,
+                .repeat = {.minRuns = 2, .minSeconds = 0, .maxRuns = 2}};
+    throw InputError("unknown plan '" + name + "' (known: full, quick, smoke)");
+}
+
+Scene random(int spheres, Size size) {
+    return randomScene({.seed = 1, .spheres = spheres, .width = size.width, .height = size.height});
+}
+
+Sampling adaptive(float threshold) { return {.adaptive = true, .threshold = threshold}; }
+
+class Builder {
+public:
+    Builder(Plan& plan, const std::vector<std::string>& peers) : plan_(plan), peers_(peers) {}
+
+    // The converged image and the reference method's image at each sampling come first: the
+    // other cases are measured against them.
+    void addAccuracyScene(const std::string& name, Scene scene, const Spec& spec) {
+        const std::size_t index = addScene(name, std::move(scene));
+        std::vector<Sampling> samplings;
+        for (int grid : spec.grids) samplings.push_back({.gridSize = grid});
+        samplings.push_back({.adaptive = true});
+        const Method reference = referenceMethod();
+        add(groupReference, index, referencePeer, reference, {.gridSize = spec.referenceGrid}, true);
+        for (const Sampling& s : samplings) add(groupAccuracy, index, referencePeer, reference, s, true);
+        for (float t : spec.thresholds) add(groupThreshold, index, referencePeer, reference, adaptive(t), true);
+        for (const std::string& peer : peers_)
+            for (const MethodInfo& method : allMethods())
+                for (const Sampling& s : samplings)
+                    if (peer != referencePeer || method.method != reference)
+                        add(groupAccuracy, index, peer, method.method, s, true);
+    }
+
+    void addScaling(const char* group, const std::string& name, Scene scene) {
+        const std::size_t index = addScene(name, std::move(scene));
+        for (const std::string& peer : peers_)
+            for (const MethodInfo& method : allMethods()) add(group, index, peer, method.method, {}, false);
+    }
+
+private:
+    std::size_t addScene(const std::string& name, Scene scene) {
+        scene.source = name;
+        plan_.scenes.push_back({name, std::move(scene)});
+        return plan_.scenes.size() - 1;
+    }
+    void add(const char* group, std::size_t scene, const std::string& peer, Method method,
+             const Sampling& sampling, bool errors) {
+        plan_.cases.push_back({group, scene, peer, method, sampling, errors});
+    }
+
+    Plan& plan_;
+    const std::vector<std::string>& peers_;
+};
+
+}  // namespace
+
+Method referenceMethod() {
+    for (const char* name : {"double", "robust"})
+        for (const MethodInfo& info : allMethods())
+            if (info.name == name) return info.method;
+    return allMethods().front().method;
+}
+
+Plan makePlan(const std::string& name, const std::vector<std::string>& peers,
+              const std::filesystem::path& scenesDirectory) {
+    const Spec spec = specFor(name);
+    for (const std::string& peer : peers) peerNamed(peer);  // refuse unknown names now
+    Plan plan{.name = name, .referenceGrid = spec.referenceGrid, .repeat = spec.repeat};
+    Builder builder(plan, peers);
+    if (spec.defaultScene)
+        builder.addAccuracyScene("codermind", loadScene(scenesDirectory / "codermind.txt"), spec);
+    for (int spheres : spec.headlineSpheres)
+        builder.addAccuracyScene("random" + std::to_string(spheres),
+                                 random(spheres, spec.headlineSize), spec);
+    for (int spheres : spec.sphereCounts)
+        builder.addScaling(groupSpheres, "spheres-" + std::to_string(spheres),
+                           random(spheres, spec.scalingSize));
+    for (const Size& size : spec.sizes)
+        builder.addScaling(groupPixels,
+                           "pixels-" + std::to_string(size.width) + "x" + std::to_string(size.height),
+                           random(spec.scalingSpheres, size));
+    return plan;
+}
+
+}  // namespace rt::bench

@@ -1,0 +1,60 @@
+// What one raytrace-bench run measures: its scenes, and for each a list of cases (peer x method
+// x sampling), in the order they run: each scene's references first, so that every later case
+// can be compared with them as soon as it is measured.
+#pragma once
+
+#include "backend.h"
+#include "method.h"
+#include "scene/scene.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rt::bench {
+
+struct BenchScene {
+    std::string name;  // "codermind", "random512", "spheres-64", "pixels-1280x720"
+    Scene scene;
+};
+
+// The groups a case belongs to, for the CSV and the charts (bench/plot.py).
+inline constexpr const char* groupReference = "reference";  // the converged image
+inline constexpr const char* groupAccuracy = "accuracy";    // speed against accuracy
+inline constexpr const char* groupThreshold = "threshold";  // adaptive sampling's threshold
+inline constexpr const char* groupSpheres = "spheres";      // time against sphere count
+inline constexpr const char* groupPixels = "pixels";        // time against image size
+
+struct BenchCase {
+    std::string group;
+    std::size_t scene = 0;  // index into Plan::scenes
+    std::string peer;
+    Method method = Method::seed;
+    Sampling sampling;
+    bool errors = false;  // compared with the scene's references (the scaling cases are not)
+};
+
+// Runs after the warm-up: at least minRuns, then more while under minSeconds and maxRuns.
+struct RepeatRule {
+    int minRuns = 1;
+    double minSeconds = 1;
+    int maxRuns = 10;
+};
+
+struct Plan {
+    std::string name;
+    std::vector<BenchScene> scenes;
+    std::vector<BenchCase> cases;
+    int referenceGrid = 32;  // the sampling reference: referenceGrid^2 samples per pixel
+    RepeatRule repeat;
+};
+
+// "full", "quick" (under a minute here) or "smoke" (seconds: what the tests run).
+Plan makePlan(const std::string& name, const std::vector<std::string>& peers,
+              const std::filesystem::path& scenesDirectory);
+
+// The method every error is measured against: `double` (the reference semantics) where it
+// exists, else `robust`, else the first method there is.
+Method referenceMethod();
+
+}  // namespace rt::bench

@@ -1,0 +1,382 @@
+#!/usr/bin/python3
+"""Charts and tables from raytrace-bench's results.csv.
+
+    bench/plot.py DIR/results.csv --out DIR [--markdown docs/benchmarks.md]
+
+writes, in DIR, speed_accuracy, scaling and peer_ratio as .png and .svg, and the tables as
+tables.md; with --markdown, the tables replace instead what stands between the markers
+<!-- tables:begin --> and <!-- tables:end --> in that file.
+Exit codes: 0 done, 2 bad input (a missing file or column, a value that is not a number).
+"""
+
+import argparse
+import csv
+import math
+import os
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (after choosing the backend)
+import matplotlib.ticker  # noqa: E402
+
+# The targets drawn on the speed-against-accuracy chart (docs/benchmarks.md says why):
+# numerical, the accuracy issue's: at most 0.01 % of pixels more than one step from the
+# reference method with the same samples; sampling: a PSNR of at least 50 dB against the
+# converged image (an RMS error of 0.8 steps). Adaptive sampling's default threshold is the
+# largest that meets the sampling target on both headline scenes.
+NUMERICAL_TARGET = 1e-4
+SAMPLING_TARGET_PSNR = 50.0
+FLOOR = 1e-6  # where a bad-pixel fraction of 0 is drawn on a log axis
+
+NUMBERS = {"width", "height", "spheres", "median_ms", "min_ms", "max_ms", "wall_median_ms",
+           "setup_ms", "pipeline_ms", "first_dispatch_ms", "rays_per_pixel", "refined_pixels",
+           "runs", "load_average", "host_threads"}
+OPTIONAL_NUMBERS = {"threshold", "threads", "reference_spp", "num_bad_fraction", "num_max_step",
+                    "num_psnr_db", "bad_fraction", "max_step", "psnr_db"}
+TEXT = {"plan", "date", "commit", "host_cpu", "group", "scene", "peer", "device", "driver",
+        "method", "reference_method", "spp"}
+
+
+class InputError(Exception):
+    pass
+
+
+def read_results(path):
+    try:
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            missing = sorted((NUMBERS | OPTIONAL_NUMBERS | TEXT) - set(reader.fieldnames or []))
+            if missing:
+                raise InputError(f"{path}:1: missing column(s) {', '.join(missing)}")
+            rows = []
+            for row in reader:
+                line = reader.line_num
+                for name in NUMBERS | OPTIONAL_NUMBERS:
+                    text = row[name]
+                    if text in ("", None) and name in OPTIONAL_NUMBERS:
+                        row[name] = None
+                        continue
+                    try:
+                        row[name] = float(text)
+                    except (TypeError, ValueError):
+                        raise InputError(f"{path}:{line}: {name} '{text}' is not a number")
+                if row["median_ms"] <= 0:
+                    raise InputError(f"{path}:{line}: median_ms must be above 0")
+                rows.append(row)
+    except OSError as error:
+        raise InputError(f"{path}: {error.strerror}")
+    if not rows:
+        raise InputError(f"{path}: no measurements")
+    return rows
+
+
+def title(rows, what):
+    gpu = next((r for r in rows if r["peer"] == "gpu"), rows[0])
+    return (f"{what}\n{gpu['device']} · {gpu['driver']}\n{rows[0]['host_cpu']} "
+            f"({int(rows[0]['host_threads'])} threads) · {rows[0]['date'][:10]} · commit {rows[0]['commit']}")
+
+
+def series_name(row):
+    return f"{row['peer']} {row['method']}"
+
+
+def spp_label(row):
+    return "adaptive" if row["spp"] == "adaptive" else f"{row['spp']} spp"
+
+
+def pareto(points):
+    """The points no other point beats on both time and error (lower is better for both)."""
+    front, best = [], math.inf
+    for t, e in sorted(points):
+        if e < best:
+            front.append((t, e))
+            best = e
+    return front
+
+
+MARKERS = {"1": "o", "4": "s", "9": "P", "16": "D", "64": "^", "256": "v", "1024": "X"}
+
+
+def marker(row):
+    return "*" if row["spp"] == "adaptive" else MARKERS.get(row["spp"], "o")
+
+
+def colours(names):
+    cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    return {name: cycle[i % len(cycle)] for i, name in enumerate(sorted(names))}
+
+
+def save(figure, out, name):
+    for extension in ("png", "svg"):
+        figure.savefig(os.path.join(out, f"{name}.{extension}"), dpi=110,
+                       metadata={"Date": None} if extension == "svg" else None)
+    plt.close(figure)
+
+
+def speed_accuracy(rows, out):
+    accuracy = [r for r in rows if r["group"] == "accuracy" and r["bad_fraction"] is not None]
+    sweep = [r for r in rows if r["group"] == "threshold" and r["bad_fraction"] is not None]
+    scenes = list(dict.fromkeys(r["scene"] for r in accuracy))
+    if not scenes:
+        raise InputError("no rows of group 'accuracy' with errors: nothing to chart")
+    colour = colours({r["method"] for r in accuracy})
+    panels = [("bad_fraction", "pixels > 1 step from the converged image", True, None),
+              ("psnr_db", "PSNR against the converged image (dB)", False, SAMPLING_TARGET_PSNR),
+              ("num_bad_fraction", "pixels > 1 step from the reference method,\nsame samples",
+               True, NUMERICAL_TARGET)]
+    figure, axes = plt.subplots(len(panels), len(scenes), figsize=(max(12, 6.5 * len(scenes)), 13),
+                                squeeze=False)
+    for column, scene in enumerate(scenes):
+        here = [r for r in accuracy if r["scene"] == scene]
+        for row_index, (key, label, log, target) in enumerate(panels):
+            ax = axes[row_index][column]
+
+            def value(r):
+                v = r[key]
+                if log:
+                    return max(v, FLOOR)
+                return min(v, 150.0)  # an identical image's PSNR is infinite: draw it at the top
+
+            # Colour: the method; marker: the sampling; filled: cpu, hollow: gpu.
+            for r in here:
+                c = colour[r["method"]]
+                ax.scatter(r["median_ms"], value(r), marker=marker(r), s=110 if r["spp"] == "adaptive" else 45,
+                           facecolors=c if r["peer"] == "cpu" else "none", edgecolors=c,
+                           linewidths=1.5, zorder=3)
+                if r["method"] == "auto":
+                    ax.annotate("auto", (r["median_ms"], value(r)), textcoords="offset points",
+                                xytext=(5, 3), fontsize=7, color=c)
+            if key != "num_bad_fraction":
+                for method in colour:
+                    swept = sorted((r for r in sweep if r["scene"] == scene and r["method"] == method),
+                                   key=lambda r: r["threshold"])
+                    ax.plot([r["median_ms"] for r in swept], [value(r) for r in swept], ":",
+                            color=colour[method], linewidth=1, zorder=2)
+                    for r in swept:
+                        ax.annotate(f"{r['threshold']:g}", (r["median_ms"], value(r)), fontsize=6,
+                                    color=colour[method], textcoords="offset points", xytext=(-4, -9))
+            sign = 1 if log else -1  # PSNR: higher is better
+            front = pareto([(r["median_ms"], sign * value(r)) for r in here])
+            ax.step([t for t, _ in front], [sign * e for _, e in front], where="post", color="black",
+                    linewidth=1, alpha=0.6, label="Pareto front", zorder=2)
+            if target is not None:
+                ax.axhline(target, color="red", linestyle="--", linewidth=1, label="target")
+            ax.set_xscale("log")
+            if log:
+                ax.set_yscale("log")
+                ax.set_ylim(FLOOR / 2, 1)
+            ax.set_xlabel("render time (ms, median; GPU timestamps on the GPU)")
+            ax.set_ylabel(label)
+            if row_index == 0:
+                first = here[0]
+                ax.set_title(f"{scene}: {int(first['width'])}×{int(first['height'])}, "
+                             f"{int(first['spheres'])} spheres")
+            ax.grid(True, which="both", alpha=0.25)
+    handles = [plt.Line2D([], [], color=c, marker="s", linestyle="", label=n) for n, c in colour.items()]
+    handles += [plt.Line2D([], [], color="black", marker="o", linestyle="", label="cpu"),
+                plt.Line2D([], [], color="black", marker="o", markerfacecolor="none", linestyle="",
+                           label="gpu")]
+    handles += [plt.Line2D([], [], color="black", marker=m, markerfacecolor="none", linestyle="",
+                           label=f"{s} spp")
+                for s, m in MARKERS.items() if any(r["spp"] == s for r in accuracy)]
+    handles += [plt.Line2D([], [], color="black", marker="*", markerfacecolor="none", markersize=10,
+                           linestyle="", label="adaptive"),
+                plt.Line2D([], [], color="black", alpha=0.6, label="Pareto front"),
+                plt.Line2D([], [], color="black", linestyle=":", label="adaptive's threshold swept (cpu)"),
+                plt.Line2D([], [], color="red", linestyle="--", label="target")]
+    figure.legend(handles=handles, loc="lower center", ncol=6, fontsize=8)
+    reference = accuracy[0]
+    figure.suptitle(title(rows, f"Speed against accuracy (errors against {reference['reference_method']} "
+                                f"at {int(reference['reference_spp'])} spp on the cpu; 0 drawn at {FLOOR:g})"),
+                    fontsize=10)
+    figure.tight_layout(rect=(0, 0.07, 1, 0.93))
+    save(figure, out, "speed_accuracy")
+
+
+def scaling(rows, out):
+    groups = [("spheres", "spheres", lambda r: r["spheres"], "number of spheres"),
+              ("pixels", "pixels", lambda r: r["width"] * r["height"], "pixels (width × height)")]
+    present = [g for g in groups if any(r["group"] == g[0] for r in rows)]
+    if not present:
+        raise InputError("no rows of group 'spheres' or 'pixels': nothing to chart")
+    figure, axes = plt.subplots(1, len(present), figsize=(6.5 * len(present), 5.2), squeeze=False)
+    for ax, (group, _, x_of, x_label) in zip(axes[0], present):
+        here = [r for r in rows if r["group"] == group]
+        colour = colours({series_name(r) for r in here})
+        for name in sorted({series_name(r) for r in here}):
+            points = sorted((x_of(r), r["median_ms"]) for r in here if series_name(r) == name)
+            xs, ys = zip(*points)
+            ax.plot(xs, ys, "o-", color=colour[name], label=name)
+            # Linear cost through the largest case: what the smaller ones would take if time
+            # were proportional to the work.
+            ax.plot(xs, [ys[-1] * x / xs[-1] for x in xs], "--", color=colour[name], alpha=0.5,
+                    linewidth=1)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        first = here[0]
+        if group == "pixels":
+            sizes = sorted({(r["width"] * r["height"], f"{int(r['width'])}×{int(r['height'])}") for r in here})
+            ax.set_xticks([s for s, _ in sizes], [t for _, t in sizes], rotation=30, fontsize=7)
+            ax.xaxis.set_minor_locator(matplotlib.ticker.NullLocator())
+            ax.set_title(f"time against image size, {int(first['spheres'])} spheres, 1 spp")
+        else:
+            ax.set_title(f"time against sphere count, {int(first['width'])}×{int(first['height'])}, 1 spp")
+        ax.set_xlabel(x_label)
+        ax.set_ylabel("render time (ms, median)")
+        ax.grid(True, which="both", alpha=0.25)
+        ax.plot([], [], "--", color="grey", label="linear (through the largest)")
+        ax.legend(fontsize=8)
+    figure.suptitle(title(rows, "Scaling (random scenes, seed 1)"), fontsize=10)
+    figure.tight_layout(rect=(0, 0, 1, 0.88))
+    save(figure, out, "scaling")
+
+
+def ratio_rows(rows):
+    """(label, gpu ms / cpu ms, spp) for every case measured on both peers."""
+    by_case = defaultdict(dict)
+    for r in rows:
+        if r["group"] in ("reference", "threshold"):
+            continue
+        by_case[(r["scene"], r["method"], r["spp"])][r["peer"]] = r["median_ms"]
+    result = []
+    for (scene, method, spp), peers in by_case.items():
+        if "gpu" in peers and "cpu" in peers:
+            result.append((f"{scene} {method} {spp} spp" if spp != "adaptive" else f"{scene} {method} adaptive",
+                           peers["gpu"] / peers["cpu"], spp))
+    return result
+
+
+def peer_ratio(rows, out):
+    bars = ratio_rows(rows)
+    if not bars:
+        raise InputError("no case measured on both gpu and cpu: nothing to chart")
+    figure, ax = plt.subplots(figsize=(9, 0.32 * len(bars) + 2.2))
+    colour = colours({spp for _, _, spp in bars})
+    labels = [label for label, _, _ in bars]
+    ax.barh(range(len(bars)), [ratio for _, ratio, _ in bars], color=[colour[s] for _, _, s in bars])
+    for i, (_, ratio, _) in enumerate(bars):
+        ax.annotate(f"{ratio:.2g}×", (ratio, i), textcoords="offset points", xytext=(3, -3), fontsize=7)
+    ax.set_yticks(range(len(bars)))
+    ax.set_yticklabels(labels, fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xscale("log")
+    ax.axvline(1, color="black", linewidth=1)
+    ax.set_xlabel("gpu time / cpu time (below 1: the GPU path is faster)")
+    ax.grid(True, axis="x", which="both", alpha=0.25)
+    figure.suptitle(title(rows, "Peer ratio: the GPU path against the CPU reference"), fontsize=9)
+    figure.tight_layout()
+    save(figure, out, "peer_ratio")
+
+
+def cell(value, format="{:.3g}"):
+    if value is None:
+        return ""
+    if isinstance(value, float) and math.isinf(value):
+        return "∞"
+    return format.format(value)
+
+
+def percent(value):
+    return "" if value is None else f"{100 * value:.3f}"
+
+
+def tables(rows):
+    lines = [f"Measured {rows[0]['date']} at commit `{rows[0]['commit']}` (plan `{rows[0]['plan']}`) on "
+             f"{rows[0]['host_cpu']}, {int(rows[0]['host_threads'])} threads. Errors against "
+             f"`{rows[0]['reference_method']}` on the cpu; the converged image has "
+             f"{cell(next((r['reference_spp'] for r in rows if r['reference_spp']), None), '{:.0f}')} spp.", ""]
+    cpu = {(r["group"], r["scene"], r["method"], r["spp"], r["threshold"]): r["median_ms"]
+           for r in rows if r["peer"] == "cpu"}
+
+    def versus_cpu(r):
+        base = cpu.get((r["group"], r["scene"], r["method"], r["spp"], r["threshold"]))
+        return "" if base is None or r["peer"] == "cpu" else f"{r['median_ms'] / base:.2f}"
+
+    lines += ["### Speed against accuracy", "",
+              "| scene | peer | method | spp | ms (median) | min–max | runs | rays/px | × cpu | bad % | max step | PSNR dB | numerical bad % |",
+              "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        if r["group"] in ("reference", "accuracy"):
+            spp = "adaptive" if r["spp"] == "adaptive" else r["spp"]
+            lines.append(f"| {r['scene']} | {r['peer']} | {r['method']} | {spp} | {r['median_ms']:.1f} | "
+                         f"{r['min_ms']:.1f}–{r['max_ms']:.1f} | {int(r['runs'])} | {r['rays_per_pixel']:.2f} | "
+                         f"{versus_cpu(r)} | {percent(r['bad_fraction'])} | {cell(r['max_step'], '{:.0f}')} | "
+                         f"{cell(r['psnr_db'], '{:.1f}')} | {percent(r['num_bad_fraction'])} |")
+    sweep = [r for r in rows if r["group"] == "threshold"]
+    if sweep:
+        lines += ["", "### Adaptive sampling's threshold (cpu)", "",
+                  "| scene | method | threshold (steps) | ms | rays/px | refined % | bad % | max step | PSNR dB |",
+                  "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+        for r in sweep:
+            pixels = r["width"] * r["height"]
+            lines.append(f"| {r['scene']} | {r['method']} | {r['threshold']:g} | {r['median_ms']:.1f} | "
+                         f"{r['rays_per_pixel']:.2f} | {100 * r['refined_pixels'] / pixels:.2f} | "
+                         f"{percent(r['bad_fraction'])} | {cell(r['max_step'], '{:.0f}')} | {cell(r['psnr_db'], '{:.1f}')} |")
+    for group, heading in (("spheres", "Time against sphere count"), ("pixels", "Time against image size")):
+        here = [r for r in rows if r["group"] == group]
+        if not here:
+            continue
+        lines += ["", f"### {heading} (1 spp)", "", "| scene | peer | method | ms (median) | × cpu |",
+                  "|---|---|---|---:|---:|"]
+        for r in here:
+            lines.append(f"| {r['scene']} | {r['peer']} | {r['method']} | {r['median_ms']:.1f} | {versus_cpu(r)} |")
+    seen = set()
+    lines += ["", "### One-off costs", "", "| peer | method | setup ms | pipeline ms | first dispatch ms |",
+              "|---|---|---:|---:|---:|"]
+    for r in rows:
+        key = (r["peer"], r["method"])
+        if key not in seen:
+            seen.add(key)
+            lines.append(f"| {r['peer']} | {r['method']} | {r['setup_ms']:.1f} | {r['pipeline_ms']:.1f} | "
+                         f"{r['first_dispatch_ms']:.1f} |")
+    return "\n".join(lines) + "\n"
+
+
+BEGIN, END = "<!-- tables:begin -->", "<!-- tables:end -->"
+
+
+def replace_tables(path, text):
+    try:
+        with open(path) as f:
+            document = f.read()
+    except OSError as error:
+        raise InputError(f"{path}: {error.strerror}")
+    start, end = document.find(BEGIN), document.find(END)
+    if start < 0 or end < start:
+        raise InputError(f"{path}: no {BEGIN} ... {END} markers to put the tables between")
+    updated = document[:start + len(BEGIN)] + "\n" + text + document[end:]
+    temporary = path + ".tmp"
+    with open(temporary, "w") as f:
+        f.write(updated)
+    os.replace(temporary, path)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("results", help="results.csv from raytrace-bench")
+    parser.add_argument("--out", required=True, help="folder for the charts and tables.md")
+    parser.add_argument("--markdown", help="a Markdown file whose tables section to replace")
+    args = parser.parse_args()
+    try:
+        rows = read_results(args.results)
+        os.makedirs(args.out, exist_ok=True)
+        speed_accuracy(rows, args.out)
+        scaling(rows, args.out)
+        peer_ratio(rows, args.out)
+        text = tables(rows)
+        if args.markdown:
+            replace_tables(args.markdown, text)
+        else:
+            with open(os.path.join(args.out, "tables.md"), "w") as f:
+                f.write(text)
+    except InputError as error:
+        print(f"plot.py: {error}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,23 @@
+// raytrace-bench's results.csv: one row per measurement, every column named in one table
+// (results_csv.cpp), so that adding a column is one line.
+#pragma once
+
+#include "measurement.h"
+#include "plan.h"
+
+#include <string>
+
+namespace rt::bench {
+
+// What is the same for every row of a run.
+struct RunInfo {
+    std::string plan, date, commit, hostCpu;
+    unsigned hostThreads = 0;
+};
+
+RunInfo describeRun(const std::string& plan);
+
+std::string csvHeader();
+std::string csvRow(const RunInfo& run, const Plan& plan, const Measurement& m);
+
+}  // namespace rt::bench

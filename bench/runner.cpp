@@ -1,0 +1,179 @@
+#include "runner.h"
+
+#include "errors.h"
+#include "scene/random_scene.h"
+#include "supersampling.h"
+#include "timer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+namespace rt::bench {
+
+namespace {
+
+// The key of a reference image: its sampling, with adaptive's threshold.
+std::string samplingKey(const Sampling& s) {
+    return s.adaptive ? "adaptive@" + std::to_string(s.threshold) : samplingName(s);
+}
+
+// A unit of work for the estimate: a primary ray against every sphere, plus a fixed share for
+// the shading and the pixel.
+double work(const Scene& scene, double raysPerPixel) {
+    return double(scene.width) * double(scene.height) * raysPerPixel *
+           (double(scene.spheres.size()) + 4);
+}
+
+double dispatches(const Sampling& s) {
+    return s.adaptive ? 2.0 + 81 : double(samplesPerPixel(s));
+}
+
+double loadAverage() {
+    double load = 0;
+    std::ifstream("/proc/loadavg") >> load;
+    return load;
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+}
+
+}  // namespace
+
+Runner::Runner(const Plan& plan, PeerOptions options) : plan_(plan), options_(std::move(options)) {}
+
+Runner::PeerState& Runner::peer(const std::string& name) {
+    auto found = peers_.find(name);
+    if (found != peers_.end()) return found->second;
+    const Timer setup;
+    std::unique_ptr<Backend> backend = peerNamed(name).make(options_);
+    return peers_.emplace(name, PeerState{std::move(backend), setup.milliseconds(), {}}).first->second;
+}
+
+double Runner::raysPerPixel(const BenchCase& c) const {
+    if (!c.sampling.adaptive) return samplesPerPixel(c.sampling);
+    return adaptiveRays_.at({c.scene, c.sampling.threshold});
+}
+
+void Runner::calibrate() {
+    const Scene probe = randomScene({.seed = 2, .spheres = 64, .width = 160, .height = 120});
+    const Scene tiny = randomScene({.seed = 2, .spheres = 1, .width = 8, .height = 8});
+    for (const BenchCase& c : plan_.cases) {
+        PeerState& state = peer(c.peer);
+        if (state.methods.contains(c.method)) continue;
+        const RenderSettings one{.method = c.method};
+        RenderReport first, second, overhead;
+        state.backend->render(probe, one, first);
+        state.backend->render(probe, one, second);
+        state.backend->render(tiny, {.method = c.method, .sampling = {.gridSize = 4}}, overhead);
+        state.methods[c.method] = {
+            .pipelineMs = first.pipelineMs,
+            .firstDispatchMs = std::max(0.0, first.traceMs - second.traceMs),
+            .secondsPerWork = second.traceMs / 1000 / work(probe, 1),
+            .secondsPerDispatch = overhead.traceMs / 1000 / 16,
+        };
+    }
+    // Adaptive sampling's cost depends on how many pixels it refines: the reference peer's
+    // one-ray image says, and a refined pixel takes 50 rays on average (10 or 82; measured:
+    // 41 on the default scene, 61 on 512 random spheres).
+    std::map<std::size_t, Image> oneRay;
+    for (const BenchCase& c : plan_.cases) {
+        if (!c.sampling.adaptive || adaptiveRays_.contains({c.scene, c.sampling.threshold})) continue;
+        const Scene& scene = plan_.scenes[c.scene].scene;
+        if (!oneRay.contains(c.scene)) {
+            RenderReport report;
+            oneRay[c.scene] = peer(referencePeer).backend->render(scene, {.method = referenceMethod()}, report);
+        }
+        const double refined = double(pixelsToRefine(oneRay[c.scene], c.sampling.threshold).size()) /
+                               (double(scene.width) * double(scene.height));
+        adaptiveRays_[{c.scene, c.sampling.threshold}] = 1 + 50 * refined;
+    }
+}
+
+double Runner::onceSeconds(const BenchCase& c) const {
+    const OneOff& o = peers_.at(c.peer).methods.at(c.method);
+    return o.secondsPerWork * work(plan_.scenes[c.scene].scene, raysPerPixel(c)) +
+           o.secondsPerDispatch * dispatches(c.sampling);
+}
+
+// A render estimated this long needs no warm-up: calibrate() built its pipeline, and caches
+// are nothing beside it.
+constexpr double ownWarmUpSeconds = 10;
+
+double Runner::estimateSeconds(const BenchCase& c) const {
+    const double once = onceSeconds(c);
+    const BenchCase oneRay{.group = c.group, .scene = c.scene, .peer = c.peer, .method = c.method};
+    const double warmUp = once > ownWarmUpSeconds ? 0 : onceSeconds(oneRay);
+    const RepeatRule& r = plan_.repeat;
+    const double runs = std::clamp(std::ceil(r.minSeconds / std::max(once, 1e-9)), double(r.minRuns),
+                                   double(std::max(r.minRuns, r.maxRuns)));
+    return warmUp + runs * once;
+}
+
+const Image* Runner::reference(std::size_t scene, const std::string& key) const {
+    const auto found = references_.find({scene, key});
+    return found == references_.end() ? nullptr : &found->second;
+}
+
+Measurement Runner::run(const BenchCase& c) {
+    PeerState& state = peer(c.peer);
+    Backend& backend = *state.backend;
+    const Scene& scene = plan_.scenes[c.scene].scene;
+    const RenderSettings settings{.method = c.method, .sampling = c.sampling};
+    const double load = loadAverage();
+    if (onceSeconds(c) <= ownWarmUpSeconds) {
+        RenderReport warmUp;
+        backend.render(scene, {.method = c.method}, warmUp);  // caches, and the one-ray image's JIT
+    }
+
+    std::vector<double> traces, walls;
+    Image image;
+    RenderReport last;
+    double elapsed = 0;
+    const RepeatRule& rule = plan_.repeat;
+    while (int(traces.size()) < rule.minRuns ||
+           (elapsed < rule.minSeconds && int(traces.size()) < rule.maxRuns)) {
+        const Timer timer;
+        last = RenderReport{};
+        image = backend.render(scene, settings, last);
+        elapsed += timer.milliseconds() / 1000;
+        traces.push_back(last.traceMs);
+        walls.push_back(last.renderMs + last.readbackMs);
+    }
+    const OneOff& oneOff = state.methods.at(c.method);
+    Measurement m{
+        .what = c,
+        .device = backend.deviceName(),
+        .driver = backend.driverName(),
+        .threads = peerNamed(c.peer).threads(backend, options_),
+        .runs = int(traces.size()),
+        .medianMs = median(traces),
+        .minMs = *std::min_element(traces.begin(), traces.end()),
+        .maxMs = *std::max_element(traces.begin(), traces.end()),
+        .wallMedianMs = median(walls),
+        .setupMs = state.setupMs,
+        .pipelineMs = oneOff.pipelineMs,
+        .firstDispatchMs = oneOff.firstDispatchMs,
+        .primaryRays = last.primaryRays,
+        .refinedPixels = last.refinedPixels,
+        .loadAverage = load,
+    };
+    if (!c.errors) return m;
+
+    // The reference peer's reference method makes the references; the plan runs them first.
+    const bool isReference = c.peer == referencePeer && c.method == referenceMethod();
+    const std::string key = c.group == std::string(groupReference) ? "converged" : samplingKey(c.sampling);
+    if (isReference) references_[{c.scene, key}] = image;
+    const Image* numerical = reference(c.scene, key);
+    const Image* converged = reference(c.scene, "converged");
+    if (!numerical || !converged)
+        throw RuntimeError("the plan measured " + plan_.scenes[c.scene].name + " before its reference");
+    m.numerical = compareImages(image, *numerical);
+    m.sampling = compareImages(image, *converged);
+    return m;
+}
+
+}  // namespace rt::bench

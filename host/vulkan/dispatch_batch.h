@@ -1,0 +1,40 @@
+// Dispatches of the trace kernel, recorded into one command buffer and submitted together
+// once they hold enough work: a render of many samples is many small dispatches (one sample
+// each), and a submission apiece would cost lavapipe more than some of them take. GPU
+// timestamps time each submission; the kernel's counters are read after it.
+#pragma once
+
+#include "backend.h"
+#include "layout.h"
+#include "vulkan/context.h"
+#include "vulkan/device_scene.h"
+#include "vulkan/timestamps.h"
+#include "vulkan/trace_pipeline.h"
+
+namespace rt::vulkan {
+
+class DispatchBatch {
+public:
+    // maxItems: the items (pixels or refine-list entries) one submission traces at most,
+    // which keeps it short for a display driver's watchdog.
+    DispatchBatch(const Context& context, std::size_t maxItems);
+
+    bool hasTimestamps() const { return timestamps_.available(); }
+    // Records a dispatch of push.tileWidth x push.tileHeight invocations; submits when full.
+    void add(const TracePipeline& pipeline, DeviceScene& scene, const gpu::PushConstants& push,
+             RenderReport& report);
+    // Submits what is recorded and waits: afterwards the host may read what it wrote.
+    void submit(DeviceScene& scene, RenderReport& report);
+
+private:
+    const Context& context_;
+    std::size_t maxItems_;
+    vk::raii::CommandPool commandPool_;
+    vk::raii::CommandBuffer commandBuffer_;
+    vk::raii::Fence fence_;
+    Timestamps timestamps_;
+    std::size_t items_ = 0;  // recorded since the last submission
+    bool recording_ = false;
+};
+
+}  // namespace rt::vulkan

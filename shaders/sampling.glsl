@@ -1,0 +1,28 @@
+// Where a pixel's samples lie, and how their spread is measured: the twin of
+// host/cpu/sampling.h. A pixel's square is [x - 0.5, x + 0.5] x [y - 0.5, y + 0.5] around the
+// tutorial's ray at its integer (x, y). Every value is `precise` and each offset is one
+// division, so both backends place every sample at the very same float position.
+#ifndef RT_SAMPLING_GLSL
+#define RT_SAMPLING_GLSL
+
+// The centre of cell (i, j) of an n x n grid over the pixel's square. For n = 1 it is the
+// pixel's own (x, y); the cell centres of a grid are also centres of the grid three times
+// finer (cell (3i + 1, 3j + 1)), so adaptive sampling reuses them (host/supersampling.h).
+vec2 samplePosition(uvec2 pixel, uint i, uint j, uint n) {
+    precise vec2 offset = (vec2(float(2u * i + 1u), float(2u * j + 1u)) - float(n)) / float(2u * n);
+    precise vec2 position = vec2(pixel) + offset;
+    return position;
+}
+
+// A sample's channels in 8-bit steps, saturated as toByte() saturates them, not truncated:
+// what the spread of a pixel's samples is measured in. In the kernel's precision.
+REAL sampleStep(REAL c) {
+    precise REAL scaled = c * REAL(255);
+    return scaled > REAL(0) ? min(scaled, REAL(255)) : REAL(0);
+}
+
+VEC3 sampleSteps(VEC3 colour) {
+    return VEC3(sampleStep(colour.r), sampleStep(colour.g), sampleStep(colour.b));
+}
+
+#endif
