@@ -1,7 +1,8 @@
 // The scene as the host prepared it (host/scene/prepare.h), in the kernel's precision
-// (shaders/real.glsl). Spheres, materials, lights and BVH nodes come through uniform texel
-// buffers that hold shaders/layout.h's structs byte for byte; the functions below read one
-// struct back from its texels. The counts are specialisation constants.
+// (shaders/real.glsl), and what the kernel reads and writes as it samples. Spheres, materials,
+// lights and BVH nodes come through uniform texel buffers that hold shaders/layout.h's structs
+// byte for byte; the functions below read one struct back from its texels. The counts are
+// specialisation constants.
 #ifndef RT_SCENE_BUFFERS_GLSL
 #define RT_SCENE_BUFFERS_GLSL
 
@@ -10,9 +11,9 @@ layout(constant_id = RT_SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
 layout(constant_id = RT_SPEC_NODE_COUNT) const uint NODE_COUNT = 0u;
 
 layout(std430, binding = RT_BINDING_PIXELS) writeonly buffer Pixels { uint pixels[]; };
-#ifdef RT_PIXEL_LIST
 layout(std430, binding = RT_BINDING_PIXEL_LIST) readonly buffer PixelList { uint pixelList[]; };
-#endif
+layout(std430, binding = RT_BINDING_COUNTERS) buffer Counters { GpuCounters counters; };
+layout(std430, binding = RT_BINDING_SUMS) buffer Sums { SAMPLE_SUM_T sums[]; };
 layout(push_constant) uniform Push { PushConstants push; };
 layout(binding = RT_BINDING_NODES) uniform samplerBuffer nodeTexels;
 

@@ -1,12 +1,12 @@
 #include "cpu/cpu_backend.h"
 
+#include "cpu/parallel_for.h"
 #include "cpu/trace_pixel.h"
 #include "method_report.h"
 #include "scene/acceleration.h"
 #include "scene/prepare.h"
 #include "timer.h"
 
-#include <atomic>
 #include <thread>
 #include <vector>
 
@@ -14,21 +14,7 @@ namespace rt {
 
 namespace {
 
-// Rows are handed out one at a time from a shared counter, so a thread that draws cheap
-// background rows takes more of them.
-template <class TracePixel>
-void renderRows(Image& image, unsigned threads, const TracePixel& tracePixel) {
-    std::atomic<int> nextRow{0};
-    const auto worker = [&] {
-        for (int y = nextRow++; y < image.height; y = nextRow++)
-            for (int x = 0; x < image.width; ++x) image.at(x, y) = tracePixel(x, y);
-    };
-    std::vector<std::jthread> pool;
-    for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
-    worker();
-}
-
-glm::vec2 pixelCentre(int x, int y) { return {float(x), float(y)}; }
+using cpu::PixelResult;
 
 class CpuBackend final : public Backend {
 public:
@@ -39,24 +25,32 @@ public:
                  RenderReport& report) override {
         const Timer timer;
         Image image(scene.width, scene.height);
-        PixelCounts counts;
+        std::vector<std::uint8_t> flags(image.pixels.size(), 0);
+        const Sampling& sampling = settings.sampling;
+        const float threshold = sampling.threshold;
         switch (settings.method) {
         case Method::seed: {
-            const SceneBuffers buffers = prepareSeed(scene, settings.accel);
-            report.notes.push_back(describeAcceleration(buffers));
-            renderRows(image, threads_,
-                       [&](int x, int y) { return cpu::seedPixel(buffers, pixelCentre(x, y)); });
+            const SceneBuffers buffers = prepared(prepareSeed(scene, settings.accel), report);
+            renderSampled(sampling, image, flags, report, [&](glm::uvec2 pixel, const SampleLevels& levels) {
+                return cpu::seedPixel(buffers, pixel, levels, threshold);
+            });
             break;
         }
-        case Method::robust:
-            renderReference<float>(scene, settings.accel, image, counts, report);
+        case Method::robust: renderReference<float>(scene, settings, image, flags, report); break;
+        case Method::float64: renderReference<double>(scene, settings, image, flags, report); break;
+        case Method::automatic: {
+            const SceneBuffers buffers = prepared(prepareReference<float>(scene, settings.accel), report);
+            const SceneBuffers64 buffers64 = prepareReference<double>(scene, settings.accel);
+            renderSampled(sampling, image, flags, report, [&](glm::uvec2 pixel, const SampleLevels& levels) {
+                return cpu::automaticPixel(buffers, buffers64, pixel, levels, threshold);
+            });
             break;
-        case Method::float64:
-            renderReference<double>(scene, settings.accel, image, counts, report);
-            break;
-        case Method::automatic: renderAutomatic(scene, settings.accel, image, counts, report); break;
+        }
         }
         report.renderMs = timer.milliseconds();
+        report.traceMs = report.renderMs;
+        PixelCounts counts;
+        countPixels(flags, counts);
         describeCounts(settings.method, counts, image, report);
         return image;
     }
@@ -68,24 +62,48 @@ public:
     std::string driverName() const override { return "host/cpu (C++20, GLM)"; }
 
 private:
-    template <class Real>
-    void renderReference(const Scene& scene, Accel accel, Image& image, PixelCounts& counts,
-                         RenderReport& report) {
-        const SceneBuffersOf<Real> buffers = prepareReference<Real>(scene, accel);
-        report.notes.push_back(describeAcceleration(buffers));
-        renderRows(image, threads_, [&](int x, int y) {
-            return cpu::referencePixel(buffers, pixelCentre(x, y), counts);
+    // The sampling of host/supersampling.h around one method's tracePixel(pixel, levels):
+    // the first pass over every pixel, then adaptive sampling's refine pass.
+    template <class TracePixel>
+    void renderSampled(const Sampling& sampling, Image& image, std::vector<std::uint8_t>& flags,
+                       RenderReport& report, const TracePixel& tracePixel) {
+        const SampleLevels first = firstPass(sampling);
+        report.primaryRays += cpu::parallelFor(std::size_t(image.height), threads_, [&](std::size_t row) {
+            std::uint64_t rays = 0;
+            for (int x = 0; x < image.width; ++x) {
+                const PixelResult r = tracePixel(glm::uvec2(x, row), first);
+                image.at(x, int(row)) = r.rgb;
+                flags[row * std::size_t(image.width) + std::size_t(x)] = r.flags;
+                rays += r.rays;
+            }
+            return rays;
         });
+        if (!sampling.adaptive) return;
+        const std::vector<glm::uvec2> refine = pixelsToRefine(image, sampling.threshold);
+        report.refinedPixels += refine.size();
+        Image refined = image;
+        report.primaryRays += cpu::parallelFor(refine.size(), threads_, [&](std::size_t item) {
+            const glm::uvec2 pixel = refine[item];
+            const PixelResult r = tracePixel(pixel, adaptiveLevels());
+            refined.at(int(pixel.x), int(pixel.y)) = r.rgb;
+            flags[std::size_t(pixel.y) * std::size_t(image.width) + pixel.x] = r.flags;
+            return std::uint64_t(r.rays);
+        });
+        image = std::move(refined);
     }
 
-    // Float first; the pixels it flags as uncertain again in double.
-    void renderAutomatic(const Scene& scene, Accel accel, Image& image, PixelCounts& counts,
-                         RenderReport& report) {
-        const SceneBuffers buffers = prepareReference<float>(scene, accel);
-        const SceneBuffers64 buffers64 = prepareReference<double>(scene, accel);
+    template <class Real>
+    static SceneBuffersOf<Real> prepared(SceneBuffersOf<Real> buffers, RenderReport& report) {
         report.notes.push_back(describeAcceleration(buffers));
-        renderRows(image, threads_, [&](int x, int y) {
-            return cpu::automaticPixel(buffers, buffers64, pixelCentre(x, y), counts);
+        return buffers;
+    }
+
+    template <class Real>
+    void renderReference(const Scene& scene, const RenderSettings& settings, Image& image,
+                         std::vector<std::uint8_t>& flags, RenderReport& report) {
+        const SceneBuffersOf<Real> buffers = prepared(prepareReference<Real>(scene, settings.accel), report);
+        renderSampled(settings.sampling, image, flags, report, [&](glm::uvec2 pixel, const SampleLevels& levels) {
+            return cpu::referencePixel(buffers, pixel, levels, settings.sampling.threshold);
         });
     }
 

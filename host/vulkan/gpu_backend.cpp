@@ -1,5 +1,6 @@
 #include "vulkan/gpu_backend.h"
 
+#include "cpu/parallel_for.h"
 #include "cpu/trace_pixel.h"
 #include "errors.h"
 #include "layout.h"
@@ -8,123 +9,32 @@
 #include "scene/prepare.h"
 #include "tiles.h"
 #include "timer.h"
-#include "vulkan/buffer.h"
+#include "vulkan/device_scene.h"
+#include "vulkan/dispatch_batch.h"
 #include "vulkan/pipeline_cache.h"
 #include "vulkan/shaders.h"
 #include "vulkan/trace_pipeline.h"
 
-#include <array>
-#include <atomic>
-#include <thread>
+#include <algorithm>
 #include <map>
+#include <thread>
 
 namespace rt {
 
 namespace {
 
 using namespace rt::vulkan;
+using cpu::PixelResult;
 
 // At most 4 Mi pixels (16 MiB of RGBA8) a dispatch: well inside every device's storage
 // buffer range and short enough for a display driver's watchdog.
 constexpr int maxTileWidth = 4096;
-constexpr int maxTilePixels = 1 << 22;
+constexpr int defaultMaxTilePixels = 1 << 22;
+// A dispatch that keeps running sums (48 bytes an item, 96 in double) draws at most 1 Mi
+// items: 96 MiB, inside lavapipe's 128 MiB storage buffer range.
+constexpr int maxSumItems = 1 << 20;
 
-// A scene buffer read through a texel view: RGBA32F texels for float data, RGBA32UI for the
-// halves of doubles (shaders/scene_buffers.glsl reads them back into the layout.h structs).
-struct TexelBuffer {
-    template <class T>
-    TexelBuffer(const Context& context, const std::vector<T>& data, vk::Format format)
-        // A Vulkan buffer cannot be empty; a scene with no lights still binds one element.
-        : buffer(context, sizeof(T) * std::max<std::size_t>(1, data.size()), MemoryUse::upload,
-                 vk::BufferUsageFlagBits::eUniformTexelBuffer),
-          view((buffer.upload(std::span<const T>(data)),
-                vk::raii::BufferView(context.device, vk::BufferViewCreateInfo{
-                                                         .buffer = buffer.handle(),
-                                                         .format = format,
-                                                         .range = VK_WHOLE_SIZE}))) {}
-
-    Buffer buffer;
-    vk::raii::BufferView view;
-};
-
-vk::raii::DescriptorPool createPool(const Context& context) {
-    const std::array sizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eUniformTexelBuffer,
-                                                  .descriptorCount = 4},
-                           vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer,
-                                                  .descriptorCount = 2}};
-    return vk::raii::DescriptorPool(
-        context.device, vk::DescriptorPoolCreateInfo{
-                            // vk::raii frees its set, which the pool must allow.
-                            .flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
-                            .maxSets = 1,
-                            .poolSizeCount = std::uint32_t(sizes.size()),
-                            .pPoolSizes = sizes.data(),
-                        });
-}
-
-vk::raii::DescriptorSet allocateSet(const Context& context, const vk::raii::DescriptorPool& pool,
-                                    const TracePipeline& pipeline) {
-    return std::move(vk::raii::DescriptorSets(context.device,
-                                              vk::DescriptorSetAllocateInfo{
-                                                  .descriptorPool = *pool,
-                                                  .descriptorSetCount = 1,
-                                                  .pSetLayouts = &*pipeline.setLayout,
-                                              })
-                         .front());
-}
-
-template <class Real>
-constexpr vk::Format sceneFormat =
-    std::is_same_v<Real, float> ? vk::Format::eR32G32B32A32Sfloat : vk::Format::eR32G32B32A32Uint;
-
-// The scene's buffers on the device, the tile's pixels, the pixel list of list kernels, and
-// the descriptor set that binds them at shaders/layout.h's binding numbers.
-struct DeviceScene {
-    template <class Real>
-    DeviceScene(const Context& context, const TracePipeline& pipeline,
-                const SceneBuffersOf<Real>& scene, vk::DeviceSize tilePixels)
-        : spheres(context, scene.spheres, sceneFormat<Real>),
-          materials(context, scene.materials, sceneFormat<Real>),
-          lights(context, scene.lights, sceneFormat<Real>),
-          nodes(context, scene.nodes, vk::Format::eR32G32B32A32Sfloat),
-          pixels(context, tilePixels * 4, MemoryUse::readback),
-          pixelList(context, tilePixels * 4, MemoryUse::upload),
-          pool(createPool(context)),
-          set(allocateSet(context, pool, pipeline)) {
-        const std::array texels{std::pair{RT_BINDING_SPHERES, &spheres},
-                                std::pair{RT_BINDING_MATERIALS, &materials},
-                                std::pair{RT_BINDING_LIGHTS, &lights},
-                                std::pair{RT_BINDING_NODES, &nodes}};
-        const std::array storage{std::pair{RT_BINDING_PIXELS, &pixels},
-                                 std::pair{RT_BINDING_PIXEL_LIST, &pixelList}};
-        std::array<vk::BufferView, texels.size()> views;
-        std::array<vk::DescriptorBufferInfo, storage.size()> infos;
-        std::vector<vk::WriteDescriptorSet> writes;
-        for (std::size_t i = 0; i < texels.size(); ++i) {
-            views[i] = *texels[i].second->view;
-            writes.push_back({.dstSet = *set,
-                              .dstBinding = std::uint32_t(texels[i].first),
-                              .descriptorCount = 1,
-                              .descriptorType = vk::DescriptorType::eUniformTexelBuffer,
-                              .pTexelBufferView = &views[i]});
-        }
-        for (std::size_t i = 0; i < storage.size(); ++i) {
-            infos[i] = vk::DescriptorBufferInfo{
-                .buffer = storage[i].second->handle(), .offset = 0, .range = VK_WHOLE_SIZE};
-            writes.push_back({.dstSet = *set,
-                              .dstBinding = std::uint32_t(storage[i].first),
-                              .descriptorCount = 1,
-                              .descriptorType = vk::DescriptorType::eStorageBuffer,
-                              .pBufferInfo = &infos[i]});
-        }
-        context.device.updateDescriptorSets(writes, {});
-    }
-
-    TexelBuffer spheres, materials, lights, nodes;
-    Buffer pixels, pixelList;
-    vk::raii::DescriptorPool pool;
-    vk::raii::DescriptorSet set;
-};
+constexpr std::string_view noTimestamps = "the device has no timestamps: trace time is wall-clock";
 
 // shaders/loop_budget.glsl: on lavapipe a subgroup may run 65535 loop iterations in all, so
 // each invocation gets its share, less a margin for the loops it still enters after running
@@ -147,26 +57,31 @@ Rgb8 rgbOf(std::uint32_t pixel) {
     return {std::uint8_t(pixel), std::uint8_t(pixel >> 8), std::uint8_t(pixel >> 16)};
 }
 
-unsigned flagsOf(std::uint32_t pixel) { return pixel >> 24; }
+std::uint8_t flagsOf(std::uint32_t pixel) { return std::uint8_t(pixel >> 24); }
 
-std::uint32_t packPosition(int x, int y) { return std::uint32_t(x) | (std::uint32_t(y) << 16); }
+std::uint32_t packPosition(unsigned x, unsigned y) { return x | (y << 16); }
+
+glm::uvec2 unpackPosition(std::uint32_t position) { return {position & 0xFFFFu, position >> 16}; }
+
+std::size_t samplesIn(const SampleLevels& levels) {
+    std::size_t samples = 0;
+    for (const auto& level : levels) samples += level.size();
+    return samples;
+}
+
+// Pixels a pass leaves for another: those float flagged as uncertain, and those the kernel
+// could not finish within the device's loop limit (shaders/loop_budget.glsl).
+struct Leftovers {
+    std::vector<std::uint32_t> uncertain, unfinished;
+};
 
 class GpuBackend final : public Backend {
 public:
-    explicit GpuBackend(std::shared_ptr<Context> context)
+    GpuBackend(std::shared_ptr<Context> context, int maxTilePixels)
         : sharedContext_(std::move(context)),
           context_(*sharedContext_),
-          commandPool_(context_.device,
-                       vk::CommandPoolCreateInfo{.queueFamilyIndex = context_.queueFamily}),
-          commandBuffer_(std::move(vk::raii::CommandBuffers(
-                                       context_.device,
-                                       vk::CommandBufferAllocateInfo{
-                                           .commandPool = *commandPool_,
-                                           .level = vk::CommandBufferLevel::ePrimary,
-                                           .commandBufferCount = 1,
-                                       })
-                                       .front())),
-          fence_(context_.device, vk::FenceCreateInfo{}),
+          maxTilePixels_(maxTilePixels > 0 ? maxTilePixels : defaultMaxTilePixels),
+          batch_(context_, std::size_t(maxTilePixels_)),
           pipelineCache_(context_),
           loopBudget_(loopBudgetOf(context_)) {
         context_.checkValidation();
@@ -176,36 +91,44 @@ public:
                  RenderReport& report) override {
         const Timer timer;
         Image image(scene.width, scene.height);
-        PixelCounts counts;
+        std::vector<std::uint8_t> flags(image.pixels.size(), 0);
         report_ = &report;
         scene_ = &scene;
+        sampling_ = settings.sampling;
+        const float threshold = sampling_.threshold;
+        if (!batch_.hasTimestamps()) report.notes.emplace_back(noTimestamps);
         if (std::exchange(firstRender_, false)) report.notes.push_back(pipelineCache_.note());
         switch (settings.method) {
         case Method::seed: {
             const SceneBuffers buffers = prepared(prepareSeed(scene, settings.accel));
-            finishOnCpu(renderTiles(Kernel::seed, buffers, image, counts).unfinished, image,
-                        [&](glm::vec2 p) { return cpu::seedPixel(buffers, p); }, loopLimit());
+            renderSampled(Kernel::seed, buffers, image, flags,
+                          [&](glm::uvec2 pixel, const SampleLevels& levels) {
+                              return cpu::seedPixel(buffers, pixel, levels, threshold);
+                          });
             break;
         }
         case Method::robust: {
             const SceneBuffers buffers = prepared(prepareReference<float>(scene, settings.accel));
-            finishOnCpu(renderTiles(Kernel::robust, buffers, image, counts).unfinished, image,
-                        [&](glm::vec2 p) { return cpu::referencePixel(buffers, p, counts); },
-                        loopLimit());
+            renderSampled(Kernel::robust, buffers, image, flags,
+                          [&](glm::uvec2 pixel, const SampleLevels& levels) {
+                              return cpu::referencePixel(buffers, pixel, levels, threshold);
+                          });
             break;
         }
         case Method::float64: {
             requireFloat64();
-            const SceneBuffers64 buffers =
-                prepared(prepareReference<double>(scene, settings.accel));
-            finishOnCpu(renderTiles(Kernel::float64, buffers, image, counts).unfinished, image,
-                        [&](glm::vec2 p) { return cpu::referencePixel(buffers, p, counts); },
-                        loopLimit());
+            const SceneBuffers64 buffers = prepared(prepareReference<double>(scene, settings.accel));
+            renderSampled(Kernel::float64, buffers, image, flags,
+                          [&](glm::uvec2 pixel, const SampleLevels& levels) {
+                              return cpu::referencePixel(buffers, pixel, levels, threshold);
+                          });
             break;
         }
-        case Method::automatic: renderAutomatic(scene, settings.accel, image, counts); break;
+        case Method::automatic: renderAutomatic(scene, settings.accel, image, flags); break;
         }
         report.renderMs = timer.milliseconds() - report.pipelineMs - report.readbackMs;
+        PixelCounts counts;
+        countPixels(flags, counts);
         describeCounts(settings.method, counts, image, report);
         context_.checkValidation();
         return image;
@@ -260,7 +183,8 @@ private:
     }
 
     template <class Real>
-    gpu::PushConstants pushConstants(const SceneBuffersOf<Real>& buffers, const Tile& tile) const {
+    gpu::PushConstants pushConstants(const SceneBuffersOf<Real>& buffers, const Tile& tile,
+                                     const SampleCell& cell, std::uint32_t sampleFlags) const {
         return {
             .imageWidth = std::uint32_t(buffers.width),
             .imageHeight = std::uint32_t(buffers.height),
@@ -272,174 +196,212 @@ private:
             .loopBudget = loopBudget_,
             .remainingBound = buffers.remainingBound,
             .maxBounces = buffers.maxBounces,
+            .sampleX = cell.i,
+            .sampleY = cell.j,
+            .gridSize = cell.n,
+            .sampleFlags = sampleFlags,
+            .threshold = sampling_.threshold,
         };
     }
 
-    // Pixels a pass leaves for another: those float flagged as uncertain, and those the kernel
-    // could not finish within the device's loop limit (shaders/loop_budget.glsl).
-    struct Leftovers {
-        std::vector<std::uint32_t> uncertain, unfinished;
-    };
+    // The most items one dispatch draws: fewer where each keeps a running sum.
+    int maxItems(bool sums) const { return sums ? std::min(maxTilePixels_, maxSumItems) : maxTilePixels_; }
 
-    // Sorts one traced pixel: into the image and the counts, or into the leftovers.
-    static void take(std::uint32_t pixel, int x, int y, Image& image, PixelCounts& counts,
-                     Leftovers& left, bool retraced) {
-        const unsigned flags = flagsOf(pixel);
-        if (flags & RT_FLAG_LOOP_LIMIT) {
-            left.unfinished.push_back(packPosition(x, y));
+    // Sorts one traced pixel: into the image and its flags, or into the leftovers.
+    // `tracedInDouble`: auto's second pass, whose pixels are uncertain by definition.
+    static void take(std::uint32_t pixel, glm::uvec2 at, Image& image,
+                     std::vector<std::uint8_t>& flags, Leftovers& left, bool tracedInDouble) {
+        std::uint8_t f = flagsOf(pixel);
+        if (f & RT_FLAG_LOOP_LIMIT) {
+            left.unfinished.push_back(packPosition(at.x, at.y));
             return;
         }
-        image.at(x, y) = rgbOf(pixel);
-        if (retraced)
-            counts.addRetraced(flags);
-        else
-            counts.add(flags);
-        if (flags & RT_FLAG_UNCERTAIN) left.uncertain.push_back(packPosition(x, y));
+        image.at(int(at.x), int(at.y)) = rgbOf(pixel);
+        if (tracedInDouble)
+            f |= RT_FLAG_UNCERTAIN | flagTracedInDouble;
+        else if (f & RT_FLAG_UNCERTAIN)
+            left.uncertain.push_back(packPosition(at.x, at.y));
+        flags[std::size_t(at.y) * std::size_t(image.width) + at.x] = f;
     }
 
-    // Traces the whole image tile by tile.
-    template <class Real>
-    Leftovers renderTiles(Kernel kernel, const SceneBuffersOf<Real>& buffers, Image& image,
-                          PixelCounts& counts) {
-        const TracePipeline& pipeline = pipelineFor(kernel, countsOf(buffers));
-        const int tileWidth = std::min(image.width, maxTileWidth);
-        const int tileHeight = std::min(image.height, maxTilePixels / tileWidth);
-        DeviceScene deviceScene(context_, pipeline, buffers,
-                                vk::DeviceSize(tileWidth) * vk::DeviceSize(tileHeight));
+    // One method's sampling: the first pass over every pixel, then adaptive sampling's refine
+    // pass over the pixels whose neighbours differ; after each, the CPU twin finishes the pixels
+    // the device could not.
+    template <class Real, class CpuTwin>
+    void renderSampled(Kernel kernel, const SceneBuffersOf<Real>& buffers, Image& image,
+                       std::vector<std::uint8_t>& flags, const CpuTwin& cpuTwin) {
         Leftovers left;
+        renderTiles(kernel, buffers, firstPass(sampling_), image, flags, left);
+        finishOnCpu(left.unfinished, firstPass(sampling_), image, flags, cpuTwin, loopLimit());
+        if (!sampling_.adaptive) return;
+        left = {};
+        renderList(kernel, buffers, refineList(image), adaptiveLevels(), image, flags, left, false);
+        finishOnCpu(left.unfinished, adaptiveLevels(), image, flags, cpuTwin, loopLimit());
+    }
+
+    // Adaptive sampling's choice, made on the host from the whole one-ray image, so that a
+    // tile's edge pixels see their neighbours in the next tile.
+    std::vector<std::uint32_t> refineList(const Image& image) {
+        const Timer timer;
+        std::vector<std::uint32_t> list;
+        for (const glm::uvec2 p : pixelsToRefine(image, sampling_.threshold)) list.push_back(packPosition(p.x, p.y));
+        report_->refinedPixels += list.size();
+        report_->traceMs += timer.milliseconds();  // the host's share of the work
+        return list;
+    }
+
+    // Traces the whole image tile by tile, one dispatch a sample of the (one) level.
+    template <class Real>
+    void renderTiles(Kernel kernel, const SceneBuffersOf<Real>& buffers, const SampleLevels& levels,
+                     Image& image, std::vector<std::uint8_t>& flags, Leftovers& left) {
+        const TracePipeline& pipeline = pipelineFor(kernel, countsOf(buffers));
+        const std::vector<SampleCell>& cells = levels.front();
+        const int items = maxItems(cells.size() > 1);
+        const int tileWidth = std::min({image.width, maxTileWidth, items});
+        const int tileHeight = std::min(image.height, items / tileWidth);
+        DeviceScene deviceScene(context_, pipeline, buffers,
+                                std::size_t(tileWidth) * std::size_t(tileHeight), cells.size() > 1, false);
         for (const Tile& tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
-            dispatch(pipeline, deviceScene, pushConstants(buffers, tile));
+            for (std::size_t k = 0; k < cells.size(); ++k) {
+                const std::uint32_t sampleFlags = (k == 0 ? RT_SAMPLE_FIRST : 0u) |
+                                                  (k + 1 == cells.size() ? RT_SAMPLE_LAST : 0u);
+                batch_.add(pipeline, deviceScene, pushConstants(buffers, tile, cells[k], sampleFlags), *report_);
+            }
+            batch_.submit(deviceScene, *report_);
             const Timer readTimer;
             const auto* pixels = static_cast<const std::uint32_t*>(deviceScene.pixels.read());
             for (int y = 0; y < tile.height; ++y)
                 for (int x = 0; x < tile.width; ++x)
                     take(pixels[std::size_t(y) * std::size_t(tile.width) + std::size_t(x)],
-                         tile.x + x, tile.y + y, image, counts, left, false);
+                         glm::uvec2(tile.x + x, tile.y + y), image, flags, left, false);
             report_->readbackMs += readTimer.milliseconds();
         }
-        return left;
     }
 
-    // Traces the listed pixels again with a list kernel, in chunks of at most a tile.
+    // Traces the listed pixels again, level by level as host/supersampling.h orders their
+    // samples, in chunks of at most a tile's items. `tracedInDouble`: auto's second pass.
     template <class Real>
-    Leftovers renderList(Kernel kernel, const SceneBuffersOf<Real>& buffers,
-                         const std::vector<std::uint32_t>& list, Image& image,
-                         PixelCounts& counts) {
-        Leftovers left;
-        if (list.empty()) return left;
+    void renderList(Kernel kernel, const SceneBuffersOf<Real>& buffers,
+                    const std::vector<std::uint32_t>& list, const SampleLevels& levels,
+                    Image& image, std::vector<std::uint8_t>& flags, Leftovers& left,
+                    bool tracedInDouble) {
+        if (list.empty()) return;
         const TracePipeline& pipeline = pipelineFor(kernel, countsOf(buffers));
-        const std::size_t chunk = std::min<std::size_t>(list.size(), maxTilePixels);
+        const bool sums = samplesIn(levels) > 1;
+        const std::size_t chunk = std::min<std::size_t>(list.size(), std::size_t(maxItems(sums)));
         const int width = int(std::min<std::size_t>(chunk, maxTileWidth));
         const int height = int((chunk + std::size_t(width) - 1) / std::size_t(width));
+        const Tile rows{0, 0, width, height};
         DeviceScene deviceScene(context_, pipeline, buffers,
-                                vk::DeviceSize(width) * vk::DeviceSize(height));
+                                std::size_t(width) * std::size_t(height), sums, true);
         std::vector<std::uint32_t> entries(std::size_t(width) * std::size_t(height));
         for (std::size_t start = 0; start < list.size(); start += entries.size()) {
             const std::size_t count = std::min(entries.size(), list.size() - start);
             std::fill(std::copy_n(list.begin() + std::ptrdiff_t(start), count, entries.begin()),
                       entries.end(), RT_NO_PIXEL);
             deviceScene.pixelList.upload(std::span<const std::uint32_t>(entries));
-            dispatch(pipeline, deviceScene, pushConstants(buffers, Tile{0, 0, width, height}));
+            for (std::size_t level = 0; level < levels.size(); ++level)
+                for (std::size_t k = 0; k < levels[level].size(); ++k) {
+                    // One level: its last sample writes the pixel. Several: the last only where
+                    // the samples so far disagree, then a pass writes every pixel's average.
+                    const bool first = level == 0 && k == 0;
+                    const bool last = levels.size() == 1 && k + 1 == levels[level].size();
+                    const bool unsettled = levels.size() > 1 && level + 1 == levels.size();
+                    const std::uint32_t sampleFlags = RT_SAMPLE_LIST | (first ? RT_SAMPLE_FIRST : 0u) |
+                                                      (last ? RT_SAMPLE_LAST : 0u) |
+                                                      (unsettled ? RT_SAMPLE_UNSETTLED : 0u);
+                    batch_.add(pipeline, deviceScene,
+                               pushConstants(buffers, rows, levels[level][k], sampleFlags), *report_);
+                }
+            if (levels.size() > 1)
+                batch_.add(pipeline, deviceScene,
+                           pushConstants(buffers, rows, {}, RT_SAMPLE_LIST | RT_SAMPLE_RESOLVE), *report_);
+            batch_.submit(deviceScene, *report_);
             const Timer readTimer;
             const auto* pixels = static_cast<const std::uint32_t*>(deviceScene.pixels.read());
             for (std::size_t i = 0; i < count; ++i)
-                take(pixels[i], int(entries[i] & 0xFFFF), int(entries[i] >> 16), image, counts,
-                     left, true);
+                take(pixels[i], unpackPosition(entries[i]), image, flags, left, tracedInDouble);
             report_->readbackMs += readTimer.milliseconds();
         }
-        return left;
     }
 
-    // The pixels the device left unfinished, traced by the CPU twin of the same kernel: the
-    // same bytes, without the device's limit.
-    template <class TracePixel>
-    void finishOnCpu(const std::vector<std::uint32_t>& positions, Image& image,
-                     const TracePixel& tracePixel, const std::string& why) {
+    // Pixels traced whole on the CPU with the same samples: the CPU twin of the kernel, the same
+    // bytes without the device's loop limit, or auto's few double pixels. Their rays count too,
+    // beside what the device spent on them before it gave up: both were traced.
+    template <class CpuTwin>
+    void finishOnCpu(const std::vector<std::uint32_t>& positions, const SampleLevels& levels,
+                     Image& image, std::vector<std::uint8_t>& flags, const CpuTwin& cpuTwin,
+                     const std::string& why) {
         if (positions.empty()) return;
         report_->notes.push_back(why + ": " + std::to_string(positions.size()) +
                                  " pixels traced on the CPU");
-        std::atomic<std::size_t> next{0};
-        const auto worker = [&] {
-            for (std::size_t i = next++; i < positions.size(); i = next++) {
-                const int x = int(positions[i] & 0xFFFF), y = int(positions[i] >> 16);
-                image.at(x, y) = tracePixel(glm::vec2(float(x), float(y)));
-            }
-        };
-        std::vector<std::jthread> pool;
-        if (positions.size() > 1024)
-            for (unsigned t = 1; t < std::thread::hardware_concurrency(); ++t) pool.emplace_back(worker);
-        worker();
+        const Timer timer;
+        const unsigned threads = positions.size() > 1024 ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
+        report_->primaryRays += cpu::parallelFor(positions.size(), threads, [&](std::size_t i) {
+            const glm::uvec2 at = unpackPosition(positions[i]);
+            const PixelResult r = cpuTwin(at, levels);
+            image.at(int(at.x), int(at.y)) = r.rgb;
+            flags[std::size_t(at.y) * std::size_t(image.width) + at.x] = r.flags;
+            return std::uint64_t(r.rays);
+        });
+        report_->traceMs += timer.milliseconds();
     }
 
     std::string loopLimit() const { return context_.info.name + "'s loop limit"; }
 
-    // Float everywhere, then double for the pixels float flagged: on the device when it has
-    // shaderFloat64 and is not the CPU itself. On lavapipe the CPU twin traces those few pixels
-    // in less time than compiling the double kernel takes (about 20 ms), with the same bytes;
-    // on a device without shaderFloat64 it has to.
-    void renderAutomatic(const Scene& scene, Accel accel, Image& image, PixelCounts& counts) {
+    // Float everywhere, then double for the pixels any of whose samples float flagged: on the
+    // device when it has shaderFloat64 and is not the CPU itself. On lavapipe the CPU twin traces
+    // those few pixels in less time than compiling the double kernel takes (about 20 ms), with
+    // the same bytes; on a device without shaderFloat64 it has to. Adaptive sampling refines the
+    // result, again float first and double where flagged.
+    void renderAutomatic(const Scene& scene, Accel accel, Image& image, std::vector<std::uint8_t>& flags) {
         const SceneBuffers buffers = prepared(prepareReference<float>(scene, accel));
         const SceneBuffers64 buffers64 = prepared(prepareReference<double>(scene, accel), false);
-        PixelCounts floatCounts;
-        const Leftovers left = renderTiles(Kernel::robust, buffers, image, floatCounts);
-        counts.capped += floatCounts.capped;  // flagged pixels' caps come from their double trace
-        const auto inDouble = [&](glm::vec2 p) {
-            unsigned flags = 0;
-            const Rgb8 pixel = cpu::toRgb8(cpu::Reference<double>::traceReference(buffers64, p, flags));
-            counts.addRetraced(flags);
-            return pixel;
-        };
-        if (!context_.info.float64)
-            finishOnCpu(left.uncertain, image, inDouble, "auto: no shaderFloat64 on " + context_.info.name);
-        else if (context_.info.type == "Cpu")
-            finishOnCpu(left.uncertain, image, inDouble,
-                        "auto: in double on the CPU " + context_.info.name + " runs on");
-        else
-            finishOnCpu(renderList(Kernel::float64List, buffers64, left.uncertain, image, counts)
-                            .unfinished,
-                        image, inDouble, loopLimit());
-        finishOnCpu(left.unfinished, image,
-                    [&](glm::vec2 p) { return cpu::automaticPixel(buffers, buffers64, p, counts); },
-                    loopLimit());
+        Leftovers left;
+        renderTiles(Kernel::robust, buffers, firstPass(sampling_), image, flags, left);
+        finishAutomatic(buffers, buffers64, left, firstPass(sampling_), image, flags);
+        if (!sampling_.adaptive) return;
+        left = {};
+        renderList(Kernel::robust, buffers, refineList(image), adaptiveLevels(), image, flags, left, false);
+        finishAutomatic(buffers, buffers64, left, adaptiveLevels(), image, flags);
     }
 
-    void dispatch(const TracePipeline& pipeline, const DeviceScene& deviceScene,
-                  const gpu::PushConstants& push) {
-        commandPool_.reset();  // its one command buffer with it (best practices: not one by one)
-        commandBuffer_.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
-        commandBuffer_.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline.pipeline);
-        commandBuffer_.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline.layout, 0,
-                                          *deviceScene.set, {});
-        commandBuffer_.pushConstants<gpu::PushConstants>(
-            *pipeline.layout, vk::ShaderStageFlagBits::eCompute, 0, push);
-        commandBuffer_.dispatch(
-            (push.tileWidth + RT_WORKGROUP_SIZE_X - 1) / RT_WORKGROUP_SIZE_X,
-            (push.tileHeight + RT_WORKGROUP_SIZE_Y - 1) / RT_WORKGROUP_SIZE_Y, 1);
-        // The one synchronisation the render needs: the kernel's writes, visible to the host.
-        const vk::MemoryBarrier toHost{.srcAccessMask = vk::AccessFlagBits::eShaderWrite,
-                                       .dstAccessMask = vk::AccessFlagBits::eHostRead};
-        commandBuffer_.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader,
-                                       vk::PipelineStageFlagBits::eHost, {}, toHost, {}, {});
-        commandBuffer_.end();
-        context_.queue.submit(vk::SubmitInfo{.commandBufferCount = 1,
-                                             .pCommandBuffers = &*commandBuffer_},
-                              *fence_);
-        if (context_.device.waitForFences(*fence_, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
-            throw RuntimeError("waiting for the GPU failed");
-        context_.device.resetFences(*fence_);
+    void finishAutomatic(const SceneBuffers& buffers, const SceneBuffers64& buffers64,
+                         const Leftovers& left, const SampleLevels& levels, Image& image,
+                         std::vector<std::uint8_t>& flags) {
+        const float threshold = sampling_.threshold;
+        const auto inDouble = [&](glm::uvec2 pixel, const SampleLevels& l) {
+            return cpu::doublePixel(buffers64, pixel, l, threshold);
+        };
+        if (!context_.info.float64) {
+            finishOnCpu(left.uncertain, levels, image, flags, inDouble,
+                        "auto: no shaderFloat64 on " + context_.info.name);
+        } else if (context_.info.type == "Cpu") {
+            finishOnCpu(left.uncertain, levels, image, flags, inDouble,
+                        "auto: in double on the CPU " + context_.info.name + " runs on");
+        } else {
+            Leftovers again;
+            renderList(Kernel::float64, buffers64, left.uncertain, levels, image, flags, again, true);
+            finishOnCpu(again.unfinished, levels, image, flags, inDouble, loopLimit());
+        }
+        finishOnCpu(left.unfinished, levels, image, flags,
+                    [&](glm::uvec2 pixel, const SampleLevels& l) {
+                        return cpu::automaticPixel(buffers, buffers64, pixel, l, threshold);
+                    },
+                    loopLimit());
     }
 
     std::shared_ptr<Context> sharedContext_;  // first: it outlives everything made from it
     Context& context_;
-    vk::raii::CommandPool commandPool_;
-    vk::raii::CommandBuffer commandBuffer_;
-    vk::raii::Fence fence_;
+    int maxTilePixels_;
+    DispatchBatch batch_;
     PipelineCache pipelineCache_;
     std::map<std::pair<Kernel, SceneCounts>, TracePipeline> pipelines_;
     std::uint32_t loopBudget_;
     bool firstRender_ = true;
     RenderReport* report_ = nullptr;  // the render in progress
-    const Scene* scene_ = nullptr;
+    const Scene* scene_ = nullptr;    // and its scene
+    Sampling sampling_;               // and its sampling
 };
 
 }  // namespace
@@ -450,12 +412,13 @@ vulkan::ValidationLevel validationLevel(const BackendOptions& options) {
 }
 
 std::unique_ptr<Backend> makeGpuBackend(const BackendOptions& options) {
-    return makeGpuBackend(std::make_shared<Context>(
-        ContextOptions{.device = options.device, .validation = validationLevel(options)}));
+    return makeGpuBackend(std::make_shared<Context>(ContextOptions{
+                              .device = options.device, .validation = validationLevel(options)}),
+                          options.maxTilePixels);
 }
 
-std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<Context> context) {
-    return std::make_unique<GpuBackend>(std::move(context));
+std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<Context> context, int maxTilePixels) {
+    return std::make_unique<GpuBackend>(std::move(context), maxTilePixels);
 }
 
 }  // namespace rt

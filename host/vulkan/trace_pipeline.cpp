@@ -16,7 +16,9 @@ vk::raii::DescriptorSetLayout createSetLayout(const Context& context) {
                            std::pair{RT_BINDING_LIGHTS, Type::eUniformTexelBuffer},
                            std::pair{RT_BINDING_NODES, Type::eUniformTexelBuffer},
                            std::pair{RT_BINDING_PIXELS, Type::eStorageBuffer},
-                           std::pair{RT_BINDING_PIXEL_LIST, Type::eStorageBuffer}};
+                           std::pair{RT_BINDING_PIXEL_LIST, Type::eStorageBuffer},
+                           std::pair{RT_BINDING_COUNTERS, Type::eStorageBuffer},
+                           std::pair{RT_BINDING_SUMS, Type::eStorageBuffer}};
     std::array<vk::DescriptorSetLayoutBinding, kinds.size()> bindings;
     for (std::size_t i = 0; i < bindings.size(); ++i)
         bindings[i] = vk::DescriptorSetLayoutBinding{.binding = std::uint32_t(kinds[i].first),

@@ -1,0 +1,74 @@
+// The scene's buffers on the device, what the kernel reads and writes as it samples (the
+// pixels, the pixel list, the ray counters, the samples' running sums), and the descriptor set
+// that binds them at shaders/layout.h's binding numbers.
+#pragma once
+
+#include "layout.h"
+#include "scene/prepare.h"
+#include "vulkan/buffer.h"
+#include "vulkan/trace_pipeline.h"
+
+#include <type_traits>
+
+namespace rt::vulkan {
+
+// A scene buffer read through a texel view: RGBA32F texels for float data, RGBA32UI for the
+// halves of doubles (shaders/scene_buffers.glsl reads them back into the layout.h structs).
+struct TexelBuffer {
+    template <class T>
+    TexelBuffer(const Context& context, const std::vector<T>& data, vk::Format format)
+        // A Vulkan buffer cannot be empty; a scene with no lights still binds one element.
+        : buffer(context, sizeof(T) * std::max<std::size_t>(1, data.size()), MemoryUse::upload,
+                 vk::BufferUsageFlagBits::eUniformTexelBuffer),
+          view((buffer.upload(std::span<const T>(data)),
+                vk::raii::BufferView(context.device, vk::BufferViewCreateInfo{
+                                                         .buffer = buffer.handle(),
+                                                         .format = format,
+                                                         .range = VK_WHOLE_SIZE}))) {}
+
+    Buffer buffer;
+    vk::raii::BufferView view;
+};
+
+struct DeviceScene {
+    // `items`: the most one dispatch draws, pixels of a tile or entries of a pixel list;
+    // `sums`: whether its items take more than one sample; `list`: whether it reads a list.
+    template <class Real>
+    DeviceScene(const Context& context, const TracePipeline& pipeline,
+                const SceneBuffersOf<Real>& scene, std::size_t items, bool sums, bool list)
+        : spheres(context, scene.spheres, sceneFormat<Real>),
+          materials(context, scene.materials, sceneFormat<Real>),
+          lights(context, scene.lights, sceneFormat<Real>),
+          nodes(context, scene.nodes, vk::Format::eR32G32B32A32Sfloat),
+          pixels(context, vk::DeviceSize(items) * 4, MemoryUse::readback),
+          pixelList(context, vk::DeviceSize(list ? items : 1) * 4, MemoryUse::upload),
+          counters(context, sizeof(gpu::GpuCounters), MemoryUse::readback),
+          sums(context, sizeof(SampleSum<Real>) * vk::DeviceSize(sums ? items : 1),
+               MemoryUse::upload),
+          pool(createPool(context)),
+          set(allocateSet(context, pool, pipeline)) {
+        bind(context);
+    }
+
+    TexelBuffer spheres, materials, lights, nodes;
+    Buffer pixels, pixelList, counters, sums;
+    vk::raii::DescriptorPool pool;
+    vk::raii::DescriptorSet set;
+
+private:
+    template <class Real>
+    static constexpr vk::Format sceneFormat = std::is_same_v<Real, float>
+                                                  ? vk::Format::eR32G32B32A32Sfloat
+                                                  : vk::Format::eR32G32B32A32Uint;
+    template <class Real>
+    using SampleSum = std::conditional_t<std::is_same_v<Real, double>, gpu::GpuSampleSumF64,
+                                         gpu::GpuSampleSum>;
+
+    static vk::raii::DescriptorPool createPool(const Context& context);
+    static vk::raii::DescriptorSet allocateSet(const Context& context,
+                                               const vk::raii::DescriptorPool& pool,
+                                               const TracePipeline& pipeline);
+    void bind(const Context& context);
+};
+
+}  // namespace rt::vulkan
