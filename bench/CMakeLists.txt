@@ -11,14 +11,28 @@ add_custom_target(bench_commit
   COMMENT "the commit raytrace-bench is built from")
 
 add_executable(raytrace-bench
+  fma_ceiling.cpp
   main.cpp
   peers.cpp
+  peers/tutorial_peer.cpp
   plan.cpp
   progress.cpp
   results_csv.cpp
   runner.cpp
   summary.cpp)
 add_dependencies(raytrace-bench bench_commit)
-target_include_directories(raytrace-bench PRIVATE ${RT_BENCH_GENERATED})
+target_include_directories(raytrace-bench PRIVATE ${RT_BENCH_GENERATED} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(raytrace-bench PRIVATE RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(raytrace-bench PRIVATE raytracer CLI11::CLI11)
+
+# Embree, the CPU peer of issue 6, only where it is installed (libembree-dev): without it the
+# bench runs the other peers and says that embree is not built.
+find_package(embree 3 QUIET)
+if(embree_FOUND)
+  target_sources(raytrace-bench PRIVATE peers/embree_peer.cpp)
+  target_compile_definitions(raytrace-bench PRIVATE RT_HAVE_EMBREE)
+  target_link_libraries(raytrace-bench PRIVATE embree)
+  message(STATUS "raytrace-bench: with the embree peer (Embree ${embree_VERSION})")
+else()
+  message(STATUS "raytrace-bench: no Embree 3 found, so no embree peer (apt install libembree-dev)")
+endif()

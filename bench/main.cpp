@@ -1,6 +1,7 @@
 // raytrace-bench: renders scenes x peers x methods x samplings in this process and writes
 // DIR/results.csv for bench/plot.py. Where exceptions become exit codes.
 #include "errors.h"
+#include "fma_ceiling.h"
 #include "image/atomic_file.h"
 #include "image/temporary_files.h"
 #include "peers.h"
@@ -13,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <thread>
 #include <unistd.h>
 
 namespace {
@@ -24,14 +26,16 @@ struct Options {
     std::filesystem::path out;
     std::string plan = "full";
     bool quick = false;
-    std::vector<std::string> peers{"gpu", "cpu"};
+    std::vector<std::string> peers = defaultPeers();
     PeerOptions peer;
     double maxCaseMinutes = 6;
     std::filesystem::path scenes = RT_SOURCE_DIR "/scenes";
 };
 
 std::string label(const Plan& plan, const BenchCase& c) {
+    if (peerNamed(c.peer).ownArithmetic) return plan.scenes[c.scene].name + " " + c.peer;
     return plan.scenes[c.scene].name + " " + c.peer + " " + std::string(methodInfo(c.method).name) +
+           (c.accel == Accel::automatic ? "" : std::string(" accel ") + accelName(c.accel)) +
            " spp " + samplingName(c.sampling) +
            (c.sampling.adaptive ? " @" + std::to_string(int(c.sampling.threshold)) : "");
 }
@@ -66,7 +70,12 @@ int run(Options options) {
     std::cerr << "raytrace-bench: " << cases.size() << " cases, estimated " << minutesAndSeconds(total)
               << " (minutes:seconds)\n";
 
-    const RunInfo info = describeRun(plan.name);
+    // Before the cases, on an idle machine as far as this run goes: the ceiling they are put
+    // against.
+    const FmaCeiling ceiling = measureFmaCeiling(std::max(1u, std::thread::hardware_concurrency()));
+    std::cerr << "raytrace-bench: FMA ceiling " << ceiling.perSecond / 1e9 << " G/s on "
+              << ceiling.threads << " threads (" << ceiling.kind << ")\n";
+    const RunInfo info = describeRun(plan.name, ceiling.perSecond);
     const std::string header = csvHeader();
     csv.write(std::as_bytes(std::span(header)));
     Progress progress(cases.size(), total, std::cerr, isatty(STDERR_FILENO));
@@ -99,7 +108,9 @@ int main(int argc, char** argv) {
     app.add_flag("--quick", options.quick, "a small subset that finishes in under a minute");
     app.add_option("--plan", options.plan, "full, quick or smoke (seconds: what the tests run)")
         ->capture_default_str();
-    app.add_option("--peers", options.peers, "what to compare (gpu, cpu)")->delimiter(',')
+    std::string peerNames;
+    for (const std::string& name : defaultPeers()) peerNames += (peerNames.empty() ? "" : ", ") + name;
+    app.add_option("--peers", options.peers, "what to compare (" + peerNames + ")")->delimiter(',')
         ->capture_default_str();
     app.add_option("--device", options.peer.device, "GPU, as raytrace --device takes it");
     app.add_option("--threads", options.peer.threads, "CPU backend threads (default: all cores)");

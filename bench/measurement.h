@@ -20,6 +20,7 @@ struct Measurement {
     double wallMedianMs = 0;                    // the whole render() call, readback included
     double setupMs = 0, pipelineMs = 0, firstDispatchMs = 0;  // one-off costs of peer, method
     std::uint64_t primaryRays = 0, refinedPixels = 0;
+    std::uint64_t sphereTests = 0;  // where the peer counts them (tutorial)
     double loadAverage = 0;  // the host's 1-minute load when the case began: is it shared?
     std::optional<ImageError> numerical;  // against the reference method, same samples
     std::optional<ImageError> sampling;   // against the converged image

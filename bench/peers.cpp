@@ -1,6 +1,13 @@
 #include "peers.h"
 
 #include "errors.h"
+#include "peers/tutorial_peer.h"
+#include "timer.h"
+#ifdef RT_HAVE_EMBREE
+#include "peers/embree_peer.h"
+
+#include <embree3/rtcore_config.h>
+#endif
 
 #include <cstdlib>
 #include <thread>
@@ -18,7 +25,57 @@ unsigned lavapipeThreads(const Backend& backend, const PeerOptions&) {
     return cores();
 }
 
+// The tutorial's algorithm on one thread, counting its sphere tests.
+class TutorialBackend final : public Backend {
+public:
+    Image render(const Scene& scene, const RenderSettings&, RenderReport& report) override {
+        const Timer timer;
+        Image image = peers::renderTutorial(scene, &report.sphereTests);
+        report.renderMs = report.traceMs = timer.milliseconds();
+        report.primaryRays = std::uint64_t(scene.width) * std::uint64_t(scene.height);
+        return image;
+    }
+    std::string name() const override { return "tutorial"; }
+    std::string deviceName() const override { return "CPU, 1 thread"; }
+    std::string driverName() const override { return "the tutorial's C++ (bench/peers/tutorial_peer.cpp)"; }
+};
+
+#ifdef RT_HAVE_EMBREE
+// Embree 3 on every core; building its BVH is part of the render's wall time, not of its
+// trace time (this program's GPU trace time leaves out its BVH build too).
+class EmbreeBackend final : public Backend {
+public:
+    explicit EmbreeBackend(unsigned threads) : threads_(threads ? threads : cores()) {}
+    Image render(const Scene& scene, const RenderSettings&, RenderReport& report) override {
+        const Timer timer;
+        const peers::EmbreePeer peer(scene);
+        const Timer trace;
+        Image image = peer.render(threads_);
+        report.traceMs = trace.milliseconds();
+        report.renderMs = timer.milliseconds();
+        report.primaryRays = std::uint64_t(scene.width) * std::uint64_t(scene.height);
+        return image;
+    }
+    std::string name() const override { return "embree"; }
+    std::string deviceName() const override {
+        return "CPU, " + std::to_string(threads_) + " thread" + (threads_ == 1 ? "" : "s");
+    }
+    std::string driverName() const override {
+        return "Embree " RTC_VERSION_STRING;
+    }
+
+private:
+    unsigned threads_;
+};
+#endif
+
 }  // namespace
+
+std::vector<std::string> defaultPeers() {
+    std::vector<std::string> names;
+    for (const Peer& peer : allPeers()) names.push_back(peer.name);
+    return names;
+}
 
 const std::vector<Peer>& allPeers() {
     static const std::vector<Peer> peers{
@@ -34,6 +91,20 @@ const std::vector<Peer>& allPeers() {
              return makeBackend({.kind = BackendKind::cpu, .threads = o.threads});
          },
          .threads = [](const Backend&, const PeerOptions& o) { return o.threads ? o.threads : cores(); }},
+        {.name = "tutorial",
+         .summary = "the tutorial's algorithm as plain C++ on one thread",
+         .make = [](const PeerOptions&) -> std::unique_ptr<Backend> { return std::make_unique<TutorialBackend>(); },
+         .threads = [](const Backend&, const PeerOptions&) { return 1u; },
+         .ownArithmetic = true},
+#ifdef RT_HAVE_EMBREE
+        {.name = "embree",
+         .summary = "Intel Embree 3, its sphere primitive and occlusion rays, on every core",
+         .make = [](const PeerOptions& o) -> std::unique_ptr<Backend> {
+             return std::make_unique<EmbreeBackend>(o.threads);
+         },
+         .threads = [](const Backend&, const PeerOptions& o) { return o.threads ? o.threads : cores(); },
+         .ownArithmetic = true},
+#endif
     };
     return peers;
 }
@@ -44,6 +115,10 @@ const Peer& peerNamed(const std::string& name) {
         if (peer.name == name) return peer;
         known += (known.empty() ? "" : ", ") + peer.name;
     }
+#ifndef RT_HAVE_EMBREE
+    if (name == "embree")
+        throw InputError("peer 'embree' is not built: CMake found no Embree 3 (libembree-dev)");
+#endif
     throw InputError("unknown peer '" + name + "' (known: " + known + ")");
 }
 

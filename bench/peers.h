@@ -1,5 +1,6 @@
-// What raytrace-bench compares: each peer is a way to render (a backend of this program, or
-// later another ray tracer wrapped as a Backend). Adding a peer adds one row to allPeers().
+// What raytrace-bench compares: each peer is a way to render, a backend of this program or
+// another ray tracer wrapped as a Backend (bench/peers/). Adding a peer adds one row to
+// allPeers().
 #pragma once
 
 #include "backend.h"
@@ -24,9 +25,13 @@ struct Peer {
     std::function<std::unique_ptr<Backend>(const PeerOptions&)> make;
     // The threads it computes on, for the CSV; 0 where that is not known (a real GPU).
     std::function<unsigned(const Backend&, const PeerOptions&)> threads;
+    // Another ray tracer (tutorial, embree): its own arithmetic and one ray per pixel, so it
+    // runs once a scene, without this program's methods, samplings or acceleration choice.
+    bool ownArithmetic = false;
 };
 
-const std::vector<Peer>& allPeers();
+const std::vector<Peer>& allPeers();  // those this build has: embree where Embree was found
+std::vector<std::string> defaultPeers();
 const Peer& peerNamed(const std::string& name);  // InputError listing the known names
 
 // Whose images every error is measured against: the CPU backend, whose arithmetic is the

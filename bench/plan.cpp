@@ -37,9 +37,10 @@ Spec specFor(const std::string& name) {
                 .grids = {1, 2, 4, 8},
                 .thresholds = {1, 2, 4, 8, 16, 32},
                 .referenceGrid = maxGridSize,
-                .sphereCounts = {1, 4, 16, 64, 256, 1024, 4096},
+                .sphereCounts = {1, 4, 16, 64, 256, 512, 1024, 4096},
                 .scalingSize = {640, 480},
-                .sizes = {{160, 120}, {320, 240}, {640, 480}, {1280, 720}, {1920, 1080}, {3840, 2160}},
+                .sizes = {{160, 120}, {320, 240}, {640, 480}, {1280, 720}, {1920, 1080}, {3840, 2160},
+                          {7680, 4320}},
                 .scalingSpheres = 64,
                 .repeat = {.minRuns = 1, .minSeconds = 2, .maxRuns = 15}};
     if (name == "quick")
@@ -90,17 +91,32 @@ public:
         add(groupReference, index, referencePeer, reference, {.gridSize = spec.referenceGrid}, true);
         for (const Sampling& s : samplings) add(groupAccuracy, index, referencePeer, reference, s, true);
         for (float t : spec.thresholds) add(groupThreshold, index, referencePeer, reference, adaptive(t), true);
-        for (const std::string& peer : peers_)
+        for (const std::string& peer : peers_) {
+            if (peerNamed(peer).ownArithmetic) {
+                add(groupAccuracy, index, peer, reference, {}, true);  // its own rays, one a pixel
+                continue;
+            }
             for (const MethodInfo& method : allMethods())
                 for (const Sampling& s : samplings)
                     if (peer != referencePeer || method.method != reference)
                         add(groupAccuracy, index, peer, method.method, s, true);
+        }
     }
 
+    // Every method with the acceleration the renderer picks; for the sphere counts also auto
+    // with none and with a BVH forced, which shows where the BVH starts to pay.
     void addScaling(const char* group, const std::string& name, Scene scene) {
         const std::size_t index = addScene(name, std::move(scene));
-        for (const std::string& peer : peers_)
+        for (const std::string& peer : peers_) {
+            if (peerNamed(peer).ownArithmetic) {
+                add(group, index, peer, referenceMethod(), {}, false);
+                continue;
+            }
             for (const MethodInfo& method : allMethods()) add(group, index, peer, method.method, {}, false);
+            if (group == std::string(groupSpheres))
+                for (const Accel accel : {Accel::none, Accel::bvh})
+                    add(group, index, peer, Method::automatic, {}, false, accel);
+        }
     }
 
 private:
@@ -110,8 +126,14 @@ private:
         return plan_.scenes.size() - 1;
     }
     void add(const char* group, std::size_t scene, const std::string& peer, Method method,
-             const Sampling& sampling, bool errors) {
-        plan_.cases.push_back({group, scene, peer, method, sampling, errors});
+             const Sampling& sampling, bool errors, Accel accel = Accel::automatic) {
+        plan_.cases.push_back({.group = group,
+                               .scene = scene,
+                               .peer = peer,
+                               .method = method,
+                               .accel = accel,
+                               .sampling = sampling,
+                               .errors = errors});
     }
 
     Plan& plan_;

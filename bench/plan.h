@@ -29,7 +29,8 @@ struct BenchCase {
     std::string group;
     std::size_t scene = 0;  // index into Plan::scenes
     std::string peer;
-    Method method = Method::seed;
+    Method method = Method::seed;  // not for a peer of its own arithmetic
+    Accel accel = Accel::automatic;
     Sampling sampling;
     bool errors = false;  // compared with the scene's references (the scaling cases are not)
 };

@@ -33,11 +33,16 @@ FLOOR = 1e-6  # where a bad-pixel fraction of 0 is drawn on a log axis
 
 NUMBERS = {"width", "height", "spheres", "median_ms", "min_ms", "max_ms", "wall_median_ms",
            "setup_ms", "pipeline_ms", "first_dispatch_ms", "rays_per_pixel", "refined_pixels",
-           "runs", "load_average", "host_threads"}
+           "runs", "load_average", "host_threads", "primary_rays", "fma_per_s"}
 OPTIONAL_NUMBERS = {"threshold", "threads", "reference_spp", "num_bad_fraction", "num_max_step",
-                    "num_psnr_db", "bad_fraction", "max_step", "psnr_db"}
+                    "num_psnr_db", "bad_fraction", "max_step", "psnr_db", "sphere_tests"}
 TEXT = {"plan", "date", "commit", "host_cpu", "group", "scene", "peer", "device", "driver",
-        "method", "reference_method", "spp"}
+        "method", "accel", "reference_method", "spp"}
+# A ray-sphere test (the tutorial's hitSphere: a difference, two dot products, a square and a
+# compare) is about 9 floating-point operations, each at most one FMA slot: the ceiling for
+# sphere tests a second is the machine's FMA rate over this (bench/fma_ceiling.h).
+OPERATIONS_PER_TEST = 9
+PEER_TABLE_SPHERES = (64, 512, 4096)
 
 
 class InputError(Exception):
@@ -80,7 +85,10 @@ def title(rows, what):
 
 
 def series_name(row):
-    return f"{row['peer']} {row['method']}"
+    if row["method"] == "own":
+        return row["peer"]
+    accel = "" if row["accel"] == "auto" else f" accel {row['accel']}"
+    return f"{row['peer']} {row['method']}{accel}"
 
 
 def spp_label(row):
@@ -116,13 +124,18 @@ def save(figure, out, name):
     plt.close(figure)
 
 
+def method_key(row):
+    """What colours a point: the method, or for another ray tracer its name."""
+    return row["peer"] if row["method"] == "own" else row["method"]
+
+
 def speed_accuracy(rows, out):
     accuracy = [r for r in rows if r["group"] == "accuracy" and r["bad_fraction"] is not None]
     sweep = [r for r in rows if r["group"] == "threshold" and r["bad_fraction"] is not None]
     scenes = list(dict.fromkeys(r["scene"] for r in accuracy))
     if not scenes:
         raise InputError("no rows of group 'accuracy' with errors: nothing to chart")
-    colour = colours({r["method"] for r in accuracy})
+    colour = colours({method_key(r) for r in accuracy})
     panels = [("bad_fraction", "pixels > 1 step from the converged image", True, None),
               ("psnr_db", "PSNR against the converged image (dB)", False, SAMPLING_TARGET_PSNR),
               ("num_bad_fraction", "pixels > 1 step from the reference method,\nsame samples",
@@ -142,15 +155,15 @@ def speed_accuracy(rows, out):
 
             # Colour: the method; marker: the sampling; filled: cpu, hollow: gpu.
             for r in here:
-                c = colour[r["method"]]
+                c = colour[method_key(r)]
                 ax.scatter(r["median_ms"], value(r), marker=marker(r), s=110 if r["spp"] == "adaptive" else 45,
-                           facecolors=c if r["peer"] == "cpu" else "none", edgecolors=c,
+                           facecolors="none" if r["peer"] == "gpu" else c, edgecolors=c,
                            linewidths=1.5, zorder=3)
                 if r["method"] == "auto":
                     ax.annotate("auto", (r["median_ms"], value(r)), textcoords="offset points",
                                 xytext=(5, 3), fontsize=7, color=c)
             if key != "num_bad_fraction":
-                for method in colour:
+                for method in (m for m in colour if any(r["method"] == m for r in sweep)):
                     swept = sorted((r for r in sweep if r["scene"] == scene and r["method"] == method),
                                    key=lambda r: r["threshold"])
                     ax.plot([r["median_ms"] for r in swept], [value(r) for r in swept], ":",
@@ -176,7 +189,7 @@ def speed_accuracy(rows, out):
                              f"{int(first['spheres'])} spheres")
             ax.grid(True, which="both", alpha=0.25)
     handles = [plt.Line2D([], [], color=c, marker="s", linestyle="", label=n) for n, c in colour.items()]
-    handles += [plt.Line2D([], [], color="black", marker="o", linestyle="", label="cpu"),
+    handles += [plt.Line2D([], [], color="black", marker="o", linestyle="", label="cpu, tutorial, embree"),
                 plt.Line2D([], [], color="black", marker="o", markerfacecolor="none", linestyle="",
                            label="gpu")]
     handles += [plt.Line2D([], [], color="black", marker=m, markerfacecolor="none", linestyle="",
@@ -196,6 +209,14 @@ def speed_accuracy(rows, out):
     save(figure, out, "speed_accuracy")
 
 
+def shown_in_scaling(group, row):
+    """Sphere counts: the default method (with each acceleration) and seed, beside the other
+    ray tracers; image sizes: every method."""
+    if group != "spheres" or row["method"] == "own":
+        return True
+    return row["method"] == "auto" or (row["method"] == "seed" and row["accel"] == "auto")
+
+
 def scaling(rows, out):
     groups = [("spheres", "spheres", lambda r: r["spheres"], "number of spheres"),
               ("pixels", "pixels", lambda r: r["width"] * r["height"], "pixels (width × height)")]
@@ -204,7 +225,7 @@ def scaling(rows, out):
         raise InputError("no rows of group 'spheres' or 'pixels': nothing to chart")
     figure, axes = plt.subplots(1, len(present), figsize=(6.5 * len(present), 5.2), squeeze=False)
     for ax, (group, _, x_of, x_label) in zip(axes[0], present):
-        here = [r for r in rows if r["group"] == group]
+        here = [r for r in rows if r["group"] == group and shown_in_scaling(group, r)]
         colour = colours({series_name(r) for r in here})
         for name in sorted({series_name(r) for r in here}):
             points = sorted((x_of(r), r["median_ms"]) for r in here if series_name(r) == name)
@@ -240,11 +261,12 @@ def ratio_rows(rows):
     for r in rows:
         if r["group"] in ("reference", "threshold"):
             continue
-        by_case[(r["scene"], r["method"], r["spp"])][r["peer"]] = r["median_ms"]
+        by_case[(r["scene"], r["method"], r["accel"], r["spp"])][r["peer"]] = r["median_ms"]
     result = []
-    for (scene, method, spp), peers in by_case.items():
+    for (scene, method, accel, spp), peers in by_case.items():
         if "gpu" in peers and "cpu" in peers:
-            result.append((f"{scene} {method} {spp} spp" if spp != "adaptive" else f"{scene} {method} adaptive",
+            what = f"{scene} {method}" + ("" if accel == "auto" else f" accel {accel}")
+            result.append((f"{what} {spp} spp" if spp != "adaptive" else f"{what} adaptive",
                            peers["gpu"] / peers["cpu"], spp))
     return result
 
@@ -288,11 +310,14 @@ def tables(rows):
              f"{rows[0]['host_cpu']}, {int(rows[0]['host_threads'])} threads. Errors against "
              f"`{rows[0]['reference_method']}` on the cpu; the converged image has "
              f"{cell(next((r['reference_spp'] for r in rows if r['reference_spp']), None), '{:.0f}')} spp.", ""]
-    cpu = {(r["group"], r["scene"], r["method"], r["spp"], r["threshold"]): r["median_ms"]
+    cpu = {(r["group"], r["scene"], r["method"], r["accel"], r["spp"], r["threshold"]): r["median_ms"]
            for r in rows if r["peer"] == "cpu"}
 
     def versus_cpu(r):
-        base = cpu.get((r["group"], r["scene"], r["method"], r["spp"], r["threshold"]))
+        if r["method"] == "own":  # another ray tracer: against the CPU backend's default
+            base = cpu.get((r["group"], r["scene"], "auto", "auto", "1", None))
+        else:
+            base = cpu.get((r["group"], r["scene"], r["method"], r["accel"], r["spp"], r["threshold"]))
         return "" if base is None or r["peer"] == "cpu" else f"{r['median_ms'] / base:.2f}"
 
     lines += ["### Speed against accuracy", "",
@@ -319,20 +344,54 @@ def tables(rows):
         here = [r for r in rows if r["group"] == group]
         if not here:
             continue
-        lines += ["", f"### {heading} (1 spp)", "", "| scene | peer | method | ms (median) | × cpu |",
-                  "|---|---|---|---:|---:|"]
+        lines += ["", f"### {heading} (1 spp)", "", "| scene | peer | method | accel | ms (median) | × cpu | M rays/s |",
+                  "|---|---|---|---|---:|---:|---:|"]
         for r in here:
-            lines.append(f"| {r['scene']} | {r['peer']} | {r['method']} | {r['median_ms']:.1f} | {versus_cpu(r)} |")
+            lines.append(f"| {r['scene']} | {r['peer']} | {r['method']} | {r['accel']} | {r['median_ms']:.1f} | "
+                         f"{versus_cpu(r)} | {r['primary_rays'] / r['median_ms'] / 1e3:.1f} |")
+    lines += peer_table(rows)
     seen = set()
     lines += ["", "### One-off costs", "", "| peer | method | setup ms | pipeline ms | first dispatch ms |",
               "|---|---|---:|---:|---:|"]
     for r in rows:
-        key = (r["peer"], r["method"])
+        key = (r["peer"], r["method"])  # the one-off costs do not depend on the scene
         if key not in seen:
             seen.add(key)
             lines.append(f"| {r['peer']} | {r['method']} | {r['setup_ms']:.1f} | {r['pipeline_ms']:.1f} | "
                          f"{r['first_dispatch_ms']:.1f} |")
     return "\n".join(lines) + "\n"
+
+
+def peer_table(rows):
+    """The peers at 64, 512 and 4096 spheres: time, speed-ups, and the rates against the
+    machine's ceiling. A case's sphere-test rate is the tutorial's count for the scene (the
+    brute-force work) over the case's time: with a BVH it can pass the ceiling, which is the
+    point of a BVH."""
+    here = [r for r in rows if r["group"] == "spheres" and int(r["spheres"]) in PEER_TABLE_SPHERES
+            and (r["method"] == "own" or (r["accel"] == "auto" and r["method"] in ("auto", "seed")))]
+    if not here:
+        return []
+    by_scene = defaultdict(dict)
+    for r in here:
+        by_scene[r["scene"]][series_name(r)] = r
+    ceiling = rows[0]["fma_per_s"] / OPERATIONS_PER_TEST
+    lines = ["", "### Peers (1 spp, 640×480 unless the scene says otherwise)", "",
+             f"Ceiling: {rows[0]['fma_per_s'] / 1e9:.1f} G FMA/s on {int(rows[0]['host_threads'])} threads, "
+             f"so at most {ceiling / 1e9:.2f} G sphere tests/s at {OPERATIONS_PER_TEST} operations a test.", "",
+             "| scene | peer | ms (median) | × faster than tutorial | ÷ embree | M rays/s | G sphere tests/s (brute-force work ÷ time) | % of ceiling |",
+             "|---|---|---:|---:|---:|---:|---:|---:|"]
+    for scene, series in by_scene.items():
+        tutorial, embree = series.get("tutorial"), series.get("embree")
+        tests = tutorial["sphere_tests"] if tutorial else None
+        for name in sorted(series, key=lambda n: series[n]["median_ms"]):
+            r = series[name]
+            speedup = f"{tutorial['median_ms'] / r['median_ms']:.1f}" if tutorial else ""
+            versus_embree = f"{r['median_ms'] / embree['median_ms']:.2f}" if embree else ""
+            rate = tests / (r["median_ms"] / 1e3) if tests else None
+            lines.append(f"| {scene} | {name} | {r['median_ms']:.1f} | {speedup} | {versus_embree} | "
+                         f"{r['primary_rays'] / r['median_ms'] / 1e3:.1f} | {cell(rate and rate / 1e9)} | "
+                         f"{cell(rate and 100 * rate / ceiling, '{:.0f}')} |")
+    return lines
 
 
 BEGIN, END = "<!-- tables:begin -->", "<!-- tables:end -->"

@@ -1,6 +1,7 @@
 #include "results_csv.h"
 
 #include "bench_commit.h"
+#include "peers.h"
 
 #include <chrono>
 #include <cmath>
@@ -19,6 +20,7 @@ struct Row {
     const Plan& plan;
     const Measurement& m;
     const Scene& scene() const { return plan.scenes[m.what.scene].scene; }
+    bool ownArithmetic() const { return peerNamed(m.what.peer).ownArithmetic; }
 };
 
 std::string number(double value) {
@@ -66,7 +68,8 @@ const std::vector<Column>& columns() {
         {"device", [](const Row& r) { return r.m.device; }},
         {"driver", [](const Row& r) { return r.m.driver; }},
         {"threads", [](const Row& r) { return r.m.threads ? integer(r.m.threads) : std::string(); }},
-        {"method", [](const Row& r) { return std::string(methodInfo(r.m.what.method).name); }},
+        {"method", [](const Row& r) { return r.ownArithmetic() ? std::string("own") : std::string(methodInfo(r.m.what.method).name); }},
+        {"accel", [](const Row& r) { return r.ownArithmetic() ? std::string("own") : std::string(accelName(r.m.what.accel)); }},
         {"reference_method", [](const Row&) { return std::string(methodInfo(referenceMethod()).name); }},
         {"spp", [](const Row& r) { return samplingName(r.m.what.sampling); }},
         {"threshold", [](const Row& r) {
@@ -85,6 +88,8 @@ const std::vector<Column>& columns() {
              return number(double(r.m.primaryRays) / (double(r.scene().width) * r.scene().height));
          }},
         {"refined_pixels", [](const Row& r) { return integer(r.m.refinedPixels); }},
+        {"sphere_tests", [](const Row& r) { return r.m.sphereTests ? integer(r.m.sphereTests) : std::string(); }},
+        {"fma_per_s", [](const Row& r) { return number(r.run.fmaPerSecond); }},
         {"reference_spp", [](const Row& r) {
              return r.m.what.errors ? integer(std::uint64_t(r.plan.referenceGrid * r.plan.referenceGrid))
                                     : std::string();
@@ -132,12 +137,13 @@ std::string utcNow() {
 
 }  // namespace
 
-RunInfo describeRun(const std::string& plan) {
+RunInfo describeRun(const std::string& plan, double fmaPerSecond) {
     return {.plan = plan,
             .date = utcNow(),
             .commit = benchCommit,
             .hostCpu = cpuModel(),
-            .hostThreads = std::max(1u, std::thread::hardware_concurrency())};
+            .hostThreads = std::max(1u, std::thread::hardware_concurrency()),
+            .fmaPerSecond = fmaPerSecond};
 }
 
 std::string csvHeader() {

@@ -13,9 +13,10 @@ namespace rt::bench {
 struct RunInfo {
     std::string plan, date, commit, hostCpu;
     unsigned hostThreads = 0;
+    double fmaPerSecond = 0;  // the machine's ceiling (bench/fma_ceiling.h), all threads
 };
 
-RunInfo describeRun(const std::string& plan);
+RunInfo describeRun(const std::string& plan, double fmaPerSecond);
 
 std::string csvHeader();
 std::string csvRow(const RunInfo& run, const Plan& plan, const Measurement& m);

@@ -122,11 +122,11 @@ Measurement Runner::run(const BenchCase& c) {
     PeerState& state = peer(c.peer);
     Backend& backend = *state.backend;
     const Scene& scene = plan_.scenes[c.scene].scene;
-    const RenderSettings settings{.method = c.method, .sampling = c.sampling};
+    const RenderSettings settings{.method = c.method, .accel = c.accel, .sampling = c.sampling};
     const double load = loadAverage();
     if (onceSeconds(c) <= ownWarmUpSeconds) {
         RenderReport warmUp;
-        backend.render(scene, {.method = c.method}, warmUp);  // caches, and the one-ray image's JIT
+        backend.render(scene, {.method = c.method, .accel = c.accel}, warmUp);  // caches, the JIT
     }
 
     std::vector<double> traces, walls;
@@ -159,6 +159,7 @@ Measurement Runner::run(const BenchCase& c) {
         .firstDispatchMs = oneOff.firstDispatchMs,
         .primaryRays = last.primaryRays,
         .refinedPixels = last.refinedPixels,
+        .sphereTests = last.sphereTests,
         .loadAverage = load,
     };
     if (!c.errors) return m;

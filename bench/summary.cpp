@@ -11,7 +11,8 @@ namespace rt::bench {
 namespace {
 
 bool sameCase(const BenchCase& a, const BenchCase& b) {
-    return a.group == b.group && a.scene == b.scene && a.method == b.method && a.sampling == b.sampling;
+    return a.group == b.group && a.scene == b.scene && a.method == b.method && a.accel == b.accel &&
+           a.sampling == b.sampling;
 }
 
 std::string samplingLabel(const Sampling& s) {
@@ -25,8 +26,8 @@ std::string samplingLabel(const Sampling& s) {
 
 void printSummary(const Plan& plan, const std::vector<Measurement>& measurements, std::ostream& out) {
     char line[256];
-    std::snprintf(line, sizeof line, "%-16s %-10s %-5s %-8s %-12s %11s %8s %7s %9s %8s\n", "scene",
-                  "group", "peer", "method", "spp", "median ms", "x cpu", "rays/px", "bad %",
+    std::snprintf(line, sizeof line, "%-16s %-10s %-8s %-8s %-5s %-12s %11s %8s %7s %9s %8s\n", "scene",
+                  "group", "peer", "method", "accel", "spp", "median ms", "x cpu", "rays/px", "bad %",
                   "PSNR dB");
     out << line;
     for (const Measurement& m : measurements) {
@@ -43,9 +44,18 @@ void printSummary(const Plan& plan, const std::vector<Measurement>& measurements
             std::snprintf(text, sizeof text, "%.1f", m.sampling->psnr);
             psnr = text;
         }
-        std::snprintf(line, sizeof line, "%-16s %-10s %-5s %-8s %-12s %11.2f %8.2f %7.2f %9s %8s\n",
+        const bool own = peerNamed(m.what.peer).ownArithmetic;
+        if (own)  // against the CPU backend's default: auto, with the acceleration it picks
+            for (const Measurement& r : measurements)
+                if (r.what.peer == referencePeer && r.what.group == m.what.group &&
+                    r.what.scene == m.what.scene && r.what.method == Method::automatic &&
+                    r.what.accel == Accel::automatic && samplesPerPixel(r.what.sampling) == 1 &&
+                    !r.what.sampling.adaptive)
+                    ratio = m.medianMs / r.medianMs;
+        std::snprintf(line, sizeof line, "%-16s %-10s %-8s %-8s %-5s %-12s %11.2f %8.2f %7.2f %9s %8s\n",
                       plan.scenes[m.what.scene].name.c_str(), m.what.group.c_str(),
-                      m.what.peer.c_str(), std::string(methodInfo(m.what.method).name).c_str(),
+                      m.what.peer.c_str(), own ? "own" : std::string(methodInfo(m.what.method).name).c_str(),
+                      own ? "own" : accelName(m.what.accel),
                       samplingLabel(m.what.sampling).c_str(), m.medianMs, ratio, raysPerPixel,
                       bad.c_str(), psnr.c_str());
         out << line;

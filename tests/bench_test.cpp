@@ -57,9 +57,10 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
     const Table rows = readCsv(test::readText(*directory_ / "results.csv"), header);
     for (const char* column :
          {"plan", "date", "commit", "host_cpu", "host_threads", "load_average", "group", "scene", "width", "height",
-          "spheres", "lights", "peer", "device", "driver", "threads", "method", "reference_method",
+          "spheres", "lights", "peer", "device", "driver", "threads", "method", "accel", "reference_method",
           "spp", "threshold", "runs", "median_ms", "min_ms", "max_ms", "wall_median_ms", "setup_ms",
           "pipeline_ms", "first_dispatch_ms", "primary_rays", "rays_per_pixel", "refined_pixels",
+          "sphere_tests", "fma_per_s",
           "reference_spp", "num_bad_fraction", "num_max_step", "num_psnr_db", "bad_fraction",
           "max_step", "psnr_db"})
         EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
@@ -68,6 +69,17 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
         groups.insert(row.at("group"));
         peers.insert(row.at("peer"));
         EXPECT_EQ(row.at("plan"), "smoke");
+        EXPECT_GT(number(row, "fma_per_s"), 1e8) << "any core does more than this";
+        const bool own = row.at("peer") == "tutorial" || row.at("peer") == "embree";
+        EXPECT_EQ(row.at("method") == "own", own) << row.at("peer");
+        EXPECT_EQ(row.at("accel") == "own", own) << row.at("peer");
+        if (row.at("peer") == "tutorial") {
+            // Every primary ray tests every sphere; shadow rays and bounces add more.
+            EXPECT_GT(number(row, "sphere_tests"),
+                      number(row, "width") * number(row, "height") * number(row, "spheres"));
+        } else {
+            EXPECT_EQ(row.at("sphere_tests"), "") << row.at("peer") << " does not count them";
+        }
         EXPECT_FALSE(row.at("commit").empty());
         EXPECT_FALSE(row.at("device").empty());
         EXPECT_FALSE(row.at("driver").empty());
@@ -88,7 +100,7 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
         }
     }
     EXPECT_EQ(groups, (std::set<std::string>{"reference", "accuracy", "threshold", "spheres", "pixels"}));
-    EXPECT_EQ(peers, (std::set<std::string>{"gpu", "cpu"}));
+    for (const char* peer : {"gpu", "cpu", "tutorial"}) EXPECT_TRUE(peers.contains(peer)) << peer;
 }
 
 TEST_F(Bench, TheReferenceHasNoErrorAgainstItselfAndTheScalingCasesNone) {
@@ -124,6 +136,20 @@ TEST_F(Bench, TheReferenceHasNoErrorAgainstItselfAndTheScalingCasesNone) {
         }
     }
     EXPECT_EQ(references, 1);
+    // The tutorial peer is the seed method's algorithm: its image is the seed image, so it is as
+    // far from the reference as seed at one sample.
+    int tutorials = 0;
+    for (const auto& tutorial : rows) {
+        if (tutorial.at("peer") != "tutorial" || tutorial.at("group") != "accuracy") continue;
+        for (const auto& seed : rows)
+            if (seed.at("peer") == "cpu" && seed.at("method") == "seed" && seed.at("spp") == "1" &&
+                seed.at("group") == "accuracy" && seed.at("scene") == tutorial.at("scene")) {
+                ++tutorials;
+                for (const char* column : {"num_bad_fraction", "num_max_step", "num_psnr_db"})
+                    EXPECT_EQ(tutorial.at(column), seed.at(column)) << column;
+            }
+    }
+    EXPECT_GT(tutorials, 0);
     // GPU and CPU are byte-identical on lavapipe: the same errors, case by case.
     if (!test::onLavapipe()) return;
     int compared = 0;

@@ -56,7 +56,8 @@ bool hitSphere(const ray& r, const sphere& s, float& t) {
 
 }  // namespace
 
-Image renderTutorial(const Scene& scene) {
+Image renderTutorial(const Scene& scene, std::uint64_t* sphereTests) {
+    std::uint64_t tests = 0;  // hitSphere calls: the work the image takes without acceleration
     std::vector<material> materials;
     std::vector<sphere> spheres;
     std::vector<light> lights;
@@ -79,6 +80,7 @@ Image renderTutorial(const Scene& scene) {
             do {
                 float t = 2000.0f;
                 int currentSphere = -1;
+                tests += spheres.size();
                 for (unsigned int i = 0; i < spheres.size(); ++i)
                     if (hitSphere(viewRay, spheres[i], t)) currentSphere = int(i);
                 if (currentSphere == -1) break;
@@ -100,6 +102,7 @@ Image renderTutorial(const Scene& scene) {
                     lightRay.dir = (1 / t) * dist;
                     bool inShadow = false;
                     for (unsigned int i = 0; i < spheres.size(); ++i) {
+                        ++tests;
                         if (hitSphere(lightRay, spheres[i], t)) {
                             inShadow = true;
                             break;
@@ -125,6 +128,7 @@ Image renderTutorial(const Scene& scene) {
             image.at(x, y) = {byte(red), byte(green), byte(blue)};
         }
     }
+    if (sphereTests) *sphereTests = tests;
     return image;
 }
 

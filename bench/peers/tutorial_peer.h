@@ -6,8 +6,12 @@
 #include "image/image.h"
 #include "scene/scene.h"
 
+#include <cstdint>
+
 namespace rt::peers {
 
-Image renderTutorial(const Scene& scene);
+// sphereTests, when given: how many ray-sphere tests the image took (hitSphere calls), the
+// brute-force work the bench divides by time to compare with the FMA ceiling.
+Image renderTutorial(const Scene& scene, std::uint64_t* sphereTests = nullptr);
 
 }  // namespace rt::peers

@@ -52,6 +52,15 @@ enum class Accel {
     bvh,
 };
 
+inline const char* accelName(Accel accel) {
+    switch (accel) {
+    case Accel::none: return "none";
+    case Accel::bvh: return "bvh";
+    case Accel::automatic: break;
+    }
+    return "auto";
+}
+
 // The tutorial's data: every value rounded once from the double it was written as to the
 // float the tutorial stores, as its (float)atof() does.
 SceneBuffers prepareSeed(const Scene& scene, Accel accel = Accel::automatic);
