@@ -72,6 +72,7 @@ rt_add_kernel(traceDoubleSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64)
 # ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------
 add_library(raytracer STATIC
   host/backend.cpp
+  host/band_render.cpp
   host/method.cpp
   host/method_report.cpp
   host/supersampling.cpp

@@ -1,17 +1,11 @@
 #include "progress.h"
 
-#include <cmath>
+#include "progress_bar.h"
+
 #include <cstdio>
 #include <ostream>
 
 namespace rt::bench {
-
-std::string minutesAndSeconds(double seconds) {
-    const long whole = std::lround(std::max(0.0, seconds));
-    char text[32];
-    std::snprintf(text, sizeof text, "%ld:%02ld", whole / 60, whole % 60);
-    return text;
-}
 
 Progress::Progress(std::size_t cases, double estimatedSeconds, std::ostream& out, bool terminal)
     : out_(out), terminal_(terminal), cases_(cases), estimateLeft_(estimatedSeconds) {}
@@ -30,7 +24,7 @@ void Progress::end(double actualSeconds) {
 }
 
 void Progress::finish() {
-    if (terminal_) out_ << "\r\033[K";
+    if (terminal_) out_ << clearLine;
     out_ << "done: " << done_ << " cases in " << minutesAndSeconds(actualDone_) << "\n" << std::flush;
 }
 
@@ -40,16 +34,15 @@ void Progress::draw() {
     const double left = estimateLeft_ * scale;
     const double fraction = actualDone_ + left > 0 ? actualDone_ / (actualDone_ + left) : 0;
     char counts[32];
-    std::snprintf(counts, sizeof counts, "%3d%%  %zu/%zu", int(100 * fraction), done_ + 1, cases_);
+    std::snprintf(counts, sizeof counts, "%zu/%zu", done_ + 1, cases_);
     const std::string times = minutesAndSeconds(actualDone_) + " elapsed, ~" + minutesAndSeconds(left) + " left";
     if (!terminal_) {
-        out_ << "[" << counts << "] " << label_ << "  (" << times << ")\n" << std::flush;
+        char percent[8];
+        std::snprintf(percent, sizeof percent, "%3d%%", int(100 * fraction));
+        out_ << "[" << percent << "  " << counts << "] " << label_ << "  (" << times << ")\n" << std::flush;
         return;
     }
-    constexpr int width = 30;
-    const int filled = int(fraction * width);
-    out_ << "\r\033[K[" << std::string(std::size_t(filled), '#') << std::string(std::size_t(width - filled), '.')
-         << "] " << counts << "  " << times << "  " << label_ << std::flush;
+    out_ << clearLine << progressBar(fraction) << "  " << counts << "  " << times << "  " << label_ << std::flush;
 }
 
 }  // namespace rt::bench

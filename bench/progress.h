@@ -7,6 +7,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "progress_bar.h"
+
 namespace rt::bench {
 
 class Progress {
@@ -26,6 +28,6 @@ private:
     std::string label_;
 };
 
-std::string minutesAndSeconds(double seconds);  // "12:05"
+using rt::minutesAndSeconds;  // host/progress_bar.h
 
 }  // namespace rt::bench

@@ -146,7 +146,7 @@ int run(int argc, char** argv) {
                 const Image image = backendsByName[backendName]->render(scene, {.method = method}, report);
                 row.ms = report.renderMs;
                 row.error = compareImages(image, exact);
-                row.notes = report.notes;
+                row.notes = renderNotes(report);
                 printRow(row, std::cout);
                 if (!outDir.empty())
                     writeImage(differenceImage(image, exact),

@@ -9,6 +9,7 @@
 #include "supersampling.h"
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,11 +17,36 @@
 
 namespace rt {
 
+// Which rows of the image to render: y = first ... first + count - 1 (count 0: all of them).
+// The image a backend returns holds just those rows, its row 0 being y = first; each pixel is
+// the very pixel of the whole image (host/band_render.h streams an image so, band by band).
+// Adaptive sampling decides from the rows it has: a band's first and last rows lack their
+// neighbours outside it, which renderInBands() gives it as a row of margin on each side.
+struct Rows {
+    int first = 0;
+    int count = 0;
+    // Of those, rows at the top and bottom that are rendered for their neighbours' sake but
+    // not counted in the report's tally (renderInBands() drops them).
+    int marginBelow = 0, marginAbove = 0;
+};
+
 // What to render, beyond the scene: everything a user can choose per image.
 struct RenderSettings {
     Method method = Method::seed;
     Accel accel = Accel::automatic;
     Sampling sampling;
+    Rows rows;
+};
+
+// The rows `rows` stands for in an image `height` tall; throws InputError outside it.
+Rows resolveRows(const Rows& rows, int height);
+
+// The pixels the reference methods flag, counted the same way by both backends
+// (host/method_report.h): of `pixels`, those float was unsure of, those traced in double, those
+// whose reflections reached the bounce cap.
+struct PixelTally {
+    std::uint64_t pixels = 0, uncertain = 0, traced64 = 0, capped = 0;
+    friend bool operator==(const PixelTally&, const PixelTally&) = default;
 };
 
 // What one render did. Milliseconds of each phase (0 for a phase a backend does not have),
@@ -38,8 +64,15 @@ struct RenderReport {
     std::uint64_t refinedPixels = 0;  // adaptive sampling: pixels given more than one ray
     std::uint64_t sphereTests = 0;    // ray-sphere tests, where a renderer counts them (the
                                       // bench's tutorial peer): 0 where it does not
-    std::vector<std::string> notes;
+    std::vector<std::string> notes;  // what the backend chose, and why
+    Method method = Method::seed;    // and its counts, which renderNotes() words
+    PixelTally tally;
+    std::map<std::string, std::uint64_t> pixelsOnCpu;  // why: pixels the GPU left to its CPU twin
 };
+
+// The notes, then the counts in words: what --stats prints. Kept apart until then so that the
+// bands of one image add up (host/band_render.h).
+std::vector<std::string> renderNotes(const RenderReport& report);
 
 class Backend {
 public:

@@ -7,38 +7,58 @@ namespace rt {
 
 namespace {
 
-std::string share(std::size_t part, std::size_t whole) {
+std::string share(std::uint64_t part, std::uint64_t whole) {
     char text[64];
-    std::snprintf(text, sizeof text, "%zu pixels (%.3g %%)", part,
+    std::snprintf(text, sizeof text, "%llu pixels (%.3g %%)", static_cast<unsigned long long>(part),
                   whole ? 100.0 * double(part) / double(whole) : 0.0);
     return text;
 }
 
-}  // namespace
-
-void countPixels(const std::vector<std::uint8_t>& flags, PixelCounts& counts) {
-    for (const std::uint8_t f : flags) {
-        if (f & flagTracedInDouble)
-            counts.addRetraced(f);
-        else
-            counts.add(f);
-    }
+void countFlags(std::uint8_t f, PixelCounts& counts) {
+    if (f & flagTracedInDouble)
+        counts.addRetraced(f);
+    else
+        counts.add(f);
 }
 
-void describeCounts(Method method, const PixelCounts& counts, const Image& image,
+}  // namespace
+
+void countPixels(const std::vector<std::uint8_t>& flags, int width, const Rows& rows,
+                 PixelCounts& counts) {
+    const auto begin = flags.begin() + std::ptrdiff_t(rows.marginBelow) * width;
+    const auto end = flags.end() - std::ptrdiff_t(rows.marginAbove) * width;
+    for (auto f = begin; f < end; ++f) countFlags(*f, counts);
+}
+
+void describeCounts(Method method, const PixelCounts& counts, std::uint64_t pixels,
                     RenderReport& report) {
-    const std::size_t pixels = image.pixels.size();
-    if (method == Method::robust && counts.uncertain)
-        report.notes.push_back("robust: float may be off by more than a step at " +
-                               share(counts.uncertain, pixels) + "; --method auto traces them in double");
+    report.method = method;
+    report.tally = {.pixels = pixels,
+                    .uncertain = counts.uncertain,
+                    .traced64 = counts.traced64,
+                    .capped = counts.capped};
+}
+
+std::vector<std::string> countNotes(Method method, const PixelTally& t) {
+    std::vector<std::string> notes;
+    if (method == Method::robust && t.uncertain)
+        notes.push_back("robust: float may be off by more than a step at " + share(t.uncertain, t.pixels) +
+                        "; --method auto traces them in double");
     if (method == Method::automatic)
-        report.notes.push_back("auto: float for " + share(pixels - counts.traced64, pixels) +
-                               ", double for " + share(counts.traced64, pixels) +
-                               " where float could be off by more than a step");
-    if (counts.capped)
-        report.notes.push_back("reflections still mattered after " +
-                               std::to_string(RT_MAX_BOUNCES) + " bounces at " +
-                               share(counts.capped, pixels) + ": those pixels are cut there");
+        notes.push_back("auto: float for " + share(t.pixels - t.traced64, t.pixels) + ", double for " +
+                        share(t.traced64, t.pixels) + " where float could be off by more than a step");
+    if (t.capped)
+        notes.push_back("reflections still mattered after " + std::to_string(RT_MAX_BOUNCES) +
+                        " bounces at " + share(t.capped, t.pixels) + ": those pixels are cut there");
+    return notes;
+}
+
+std::vector<std::string> renderNotes(const RenderReport& report) {
+    std::vector<std::string> notes = report.notes;
+    for (const auto& [why, pixels] : report.pixelsOnCpu)
+        notes.push_back(why + ": " + std::to_string(pixels) + " pixels traced on the CPU");
+    for (std::string& note : countNotes(report.method, report.tally)) notes.push_back(std::move(note));
+    return notes;
 }
 
 }  // namespace rt

@@ -36,9 +36,15 @@ inline constexpr std::uint8_t flagTracedInDouble = 0x80;
 
 // Counts the pixels' final flags: supersampling may trace a pixel more than once (adaptive
 // sampling's refine pass), and only its last value counts.
-void countPixels(const std::vector<std::uint8_t>& flags, PixelCounts& counts);
+// Only the rows `rows` keeps: not its margins.
+void countPixels(const std::vector<std::uint8_t>& flags, int width, const Rows& rows,
+                 PixelCounts& counts);
 
-void describeCounts(Method method, const PixelCounts& counts, const Image& image,
+// Sets report.method and report.tally (of `pixels` pixels); renderNotes() words them.
+void describeCounts(Method method, const PixelCounts& counts, std::uint64_t pixels,
                     RenderReport& report);
+
+// The notes of a tally: float's share and double's under auto, the pixels cut at the cap.
+std::vector<std::string> countNotes(Method method, const PixelTally& tally);
 
 }  // namespace rt

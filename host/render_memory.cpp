@@ -9,17 +9,25 @@
 
 namespace rt {
 
-std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sampling& sampling) {
-    const std::uint64_t pixels = std::uint64_t(scene.width) * std::uint64_t(scene.height);
-    const std::uint64_t image = 3 * pixels;
-    const std::uint64_t writer = format == ImageFormat::png ? 2 * image : std::uint64_t(1) << 20;
-    const std::uint64_t gpuTile = 4 * std::min<std::uint64_t>(pixels, std::uint64_t(1) << 22);
-    const std::uint64_t flags = pixels;
+std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sampling& sampling,
+                                int bandRows) {
+    const std::uint64_t width = std::uint64_t(scene.width);
+    const std::uint64_t pixels = width * std::uint64_t(scene.height);
+    const int rows = bandRows > 0 ? std::min(bandRows, scene.height) : scene.height;
+    const bool banded = rows < scene.height;
+    const int margin = banded && sampling.adaptive ? 2 : 0;
+    const std::uint64_t band = width * std::uint64_t(std::min(scene.height, rows + margin));
+    const bool png = format == ImageFormat::png;
+    const std::uint64_t image = 3 * band + (margin ? 3 * width * std::uint64_t(rows) : 0) +
+                                (png && banded ? 3 * pixels : 0);
+    const std::uint64_t writer = png ? 2 * 3 * pixels : std::uint64_t(1) << 20;
+    const std::uint64_t gpuTile = 4 * std::min<std::uint64_t>(band, std::uint64_t(1) << 22);
+    const std::uint64_t flags = band;
     const std::uint64_t sums = sampling.adaptive || sampling.gridSize > 1
-                                   ? sizeof(gpu::GpuSampleSumF64) * std::min<std::uint64_t>(pixels, 1u << 20)
+                                   ? sizeof(gpu::GpuSampleSumF64) * std::min<std::uint64_t>(band, 1u << 20)
                                    : 0;
-    // The refined copy of the image, and the list: a mark, a position and a packed position.
-    const std::uint64_t refine = sampling.adaptive ? (3 + 1 + 8 + 4) * pixels : 0;
+    // The refined copy of the band, and the list: a mark, a position and a packed position.
+    const std::uint64_t refine = sampling.adaptive ? (3 + 1 + 8 + 4) * band : 0;
     const std::uint64_t sceneBytes =
         scene.spheres.size() * (sizeof(Sphere) + sizeof(gpu::GpuSphere)) +
         scene.materials.size() * (sizeof(Material) + sizeof(gpu::GpuMaterial)) +
@@ -43,15 +51,17 @@ std::string byteText(std::uint64_t bytes) {
 }
 
 void checkRenderMemory(const Scene& scene, ImageFormat format, std::uint64_t limit,
-                       const Sampling& sampling) {
-    const std::uint64_t needed = renderMemoryBytes(scene, format, sampling);
+                       const Sampling& sampling, int bandRows) {
+    const std::uint64_t needed = renderMemoryBytes(scene, format, sampling, bandRows);
     if (needed <= limit) return;
     throw InputError(scene.source + ":" + std::to_string(scene.sizeLine) + ": the " +
                      std::to_string(scene.width) + " x " + std::to_string(scene.height) +
                      " image needs about " + byteText(needed) + " (" + std::to_string(needed) +
                      " bytes) to render and write as " +
                      (format == ImageFormat::png ? "PNG" : "TGA") + ", more than --max-memory " +
-                     byteText(limit) + " allows; render it smaller or raise --max-memory");
+                     byteText(limit) + " allows; render it smaller" +
+                     (format == ImageFormat::png ? ", write it as .tga (streamed in bands)" : "") +
+                     " or raise --max-memory");
 }
 
 }  // namespace rt

@@ -6,10 +6,12 @@ add_executable(raytrace_tests
   accuracy_test.cpp
   acceleration_test.cpp
   atomic_file_test.cpp
+  band_render_test.cpp
   bvh_test.cpp
   xvfb.cpp
   bench_test.cpp
   cli_test.cpp
+  cli_bands_test.cpp
   cli_faults_test.cpp
   file_watcher_test.cpp
   keys_test.cpp

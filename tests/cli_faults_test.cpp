@@ -222,11 +222,18 @@ TEST(CliFaults, RefusesARenderLargerThanTheMemoryAllowed) {
     const OutputFolder folder;
     const auto scene = writeSizedScene(folder.path(), 65535, 65535);
     const std::string text = test::readText(scene);
-    // 65535 * 65535 * 3 image bytes and as many flag bytes, 1 MiB of TGA band, 16 MiB of GPU
-    // tile, 128 bytes of scene.
-    expectFailure(runRaytrace({scene.string(), folder.output().string(), "--max-memory", "4G"}), 2,
+    // In one band: 65535 * 65535 * 3 image bytes and as many flag bytes, 1 MiB of TGA chunk,
+    // 16 MiB of GPU tile, 128 bytes of scene.
+    expectFailure(runRaytrace({scene.string(), folder.output().string(), "--max-memory", "4G",
+                               "--band-rows", "65535"}),
+                  2,
                   "sized.txt:2: the 65535 x 65535 image needs about 16 GiB (17197170820 bytes) to "
                   "render and write as TGA, more than --max-memory 4.0 GiB allows");
+    // Streamed in its default bands of 256 rows (16 Mi pixels) it needs a band's worth: 4 bytes a
+    // pixel of the band, the 16 MiB tile and the 1 MiB chunk.
+    expectFailure(runRaytrace({scene.string(), folder.output().string(), "--max-memory", "64M"}), 2,
+                  "sized.txt:2: the 65535 x 65535 image needs about 81 MiB (84933760 bytes) to "
+                  "render and write as TGA, more than --max-memory 64 MiB allows");
     folder.expectUntouched({{"sized.txt", text}});
     expectFailure(runRaytrace({defaultScene, folder.output().string(), "--max-memory", "1M"}), 2,
                   "codermind.txt:5: the 640 x 480 image needs about 3.3 MiB");
@@ -237,8 +244,8 @@ TEST(CliFaults, RefusesARenderLargerThanTheMemoryAllowed) {
     folder.expectUntouched({{"sized.txt", text}});
 }
 
-// Out of memory for real: `ulimit -v` 2 GiB of address space, a 30000 x 30000 image (2.7 GB),
-// and --max-memory raised so that the program tries. AddressSanitizer reserves terabytes of
+// Out of memory for real: `ulimit -v` 2 GiB of address space, a 30000 x 30000 image (2.7 GB)
+// in one band, and --max-memory raised so that the program tries. AddressSanitizer reserves terabytes of
 // address space at start and aborts instead of throwing std::bad_alloc, so under the asan
 // preset this runs only in the default build.
 class CliOutOfMemory : public testing::TestWithParam<std::string> {};
@@ -252,7 +259,7 @@ TEST_P(CliOutOfMemory, SaysHowMuchItAskedFor) {
     const std::string text = test::readText(scene);
     expectFailure(runRaytraceThrough({"/bin/sh", "-c", "ulimit -v 2097152 && exec \"$0\" \"$@\""},
                                      {scene.string(), folder.output().string(), "--backend",
-                                      GetParam(), "--max-memory", "1T"}),
+                                      GetParam(), "--max-memory", "1T", "--band-rows", "30000"}),
                   1, "out of memory: the 30000 x 30000 image needs 2700000000 bytes");
     folder.expectUntouched({{"sized.txt", text}});
 }

@@ -74,13 +74,11 @@ RenderSettings settingsFor(const SamplingCase& c) {
     return settings;
 }
 
-// The notes both backends make: not the GPU's own on its pipeline cache or on the pixels it
-// left to the CPU.
+// The notes both backends make: not the GPU's own on its pipeline cache.
 std::vector<std::string> sharedNotes(const RenderReport& report) {
     std::vector<std::string> notes;
     for (const std::string& note : report.notes)
-        if (!note.starts_with("pipeline cache") && !note.ends_with("pixels traced on the CPU"))
-            notes.push_back(note);
+        if (!note.starts_with("pipeline cache")) notes.push_back(note);
     return notes;
 }
 
@@ -93,7 +91,8 @@ TEST_P(SamplingParity, GpuEqualsCpuAndCountsTheSameRays) {
     const Image gpuImage = test::gpu().render(scene, settingsFor(c), gpuReport);
     const Image cpuImage = test::cpu().render(scene, settingsFor(c), cpuReport);
     test::expectParity(gpuImage, cpuImage, scene.source + " " + c.method + " spp " + c.spp);
-    EXPECT_EQ(sharedNotes(gpuReport), sharedNotes(cpuReport));  // auto: the same pixels traced in double
+    EXPECT_EQ(sharedNotes(gpuReport), sharedNotes(cpuReport));
+    EXPECT_EQ(gpuReport.tally, cpuReport.tally);  // auto: the same pixels traced in double  // auto: the same pixels traced in double
     if (test::onLavapipe()) {
         EXPECT_EQ(gpuReport.primaryRays, cpuReport.primaryRays);
         EXPECT_EQ(gpuReport.refinedPixels, cpuReport.refinedPixels);

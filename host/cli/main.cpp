@@ -1,16 +1,19 @@
 // raytrace: scene file in, image file out. The one place where exceptions become exit codes.
 #include "backend.h"
+#include "band_render.h"
 #include "cli/stats.h"
 #include "errors.h"
 #include "image/atomic_file.h"
 #include "image/temporary_files.h"
+#include "image/tga.h"
 #include "image/write_image.h"
 #include "method.h"
 #include "preview/preview.h"
-#include "supersampling.h"
+#include "progress_bar.h"
 #include "render_memory.h"
 #include "scene/acceleration.h"
 #include "scene/parse.h"
+#include "supersampling.h"
 #include "timer.h"
 #include "vulkan/devices.h"
 
@@ -19,6 +22,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <unistd.h>
 
 namespace {
 
@@ -38,7 +42,20 @@ struct Options {
     bool preview = false;
     std::optional<int> frames;
     std::uint64_t maxMemory = 0;  // 0: this machine's physical memory
+    int bandRows = 0;             // 0: as many rows as bandPixels
+    bool quiet = false;
+    double progressAfter = 1;  // seconds a render must be estimated at to show the bar
 };
+
+// A band of up to 16 Mi pixels (48 MiB of RGB): a 16384 x 16384 image goes out in 16 of them.
+constexpr std::uint64_t bandPixels = std::uint64_t(1) << 24;
+
+// The bar drawn on stderr while a long render runs (host/band_render.h decides when).
+void drawProgress(double done, double seconds) {
+    const double left = done > 0 ? seconds * (1 - done) / done : 0;
+    std::cerr << clearLine << "raytrace " << progressBar(done) << "  " << minutesAndSeconds(seconds)
+              << " elapsed, ~" << minutesAndSeconds(left) << " left" << std::flush;
+}
 
 void listDevicesTo(std::ostream& out) {
     for (const vulkan::DeviceInfo& d : vulkan::listDevices())
@@ -97,8 +114,13 @@ int run(const Options& options) {
     const Scene scene = loadScene(options.scene);
     for (const std::string& warning : scene.warnings) std::cerr << "warning: " << warning << '\n';
     checkImageFits(format, scene.width, scene.height);
+    // TGA streams out band by band; a PNG is gathered whole for its encoder, so its bands are
+    // only for the progress bar.
+    const int bandRows = options.bandRows > 0 ? options.bandRows
+                         : format == ImageFormat::tga ? rowsHolding(bandPixels, scene.width)
+                                                      : scene.height;
     checkRenderMemory(scene, format, options.maxMemory ? options.maxMemory : physicalMemoryBytes(),
-                      sampling);
+                      sampling, bandRows);
     stats.scene = sceneTimer.milliseconds();
 
     // Opened before the render: an unwritable destination fails now, not after it.
@@ -108,14 +130,36 @@ int run(const Options& options) {
     const std::unique_ptr<Backend> backend = makeBackend(options.backend);
     stats.setup = setupTimer.milliseconds();
 
-    const Image image =
-        backend->render(scene, {.method = method, .accel = options.accel, .sampling = sampling},
-                        stats.report);
-
+    std::optional<TgaWriter> tga;
+    if (format == ImageFormat::tga) tga.emplace(file, scene.width, scene.height);
+    Image whole;  // a PNG's bands, gathered
+    const bool bar = !options.quiet && isatty(STDERR_FILENO);
+    const BandOptions bands{.maxRows = bandRows,
+                            .progress = bar ? drawProgress : nullptr,
+                            .progressAfterSeconds = options.progressAfter};
+    stats.bandRows = std::min(bandRows, scene.height);
+    stats.bands = 0;
+    renderInBands(*backend, scene, {.method = method, .accel = options.accel, .sampling = sampling},
+                  bands, stats.report, [&](const Image& band, int firstRow) {
+                      const Timer writeTimer;
+                      ++stats.bands;
+                      if (tga) {
+                          tga->writeRows(band);
+                      } else if (band.height == scene.height) {
+                          writeImage(band, format, file);
+                      } else {
+                          if (whole.pixels.empty()) whole = Image(scene.width, scene.height);
+                          std::copy(band.pixels.begin(), band.pixels.end(),
+                                    whole.pixels.begin() + std::ptrdiff_t(firstRow) * scene.width);
+                      }
+                      stats.write += writeTimer.milliseconds();
+                  });
+    if (bar) std::cerr << clearLine << std::flush;
     const Timer writeTimer;
-    writeImage(image, format, file);
+    if (!whole.pixels.empty()) writeImage(whole, format, file);
     file.commit();
-    stats.write = writeTimer.milliseconds();
+    stats.write += writeTimer.milliseconds();
+    stats.peakRssBytes = peakResidentBytes();
     stats.total = total.milliseconds();
 
     stats.device = backend->deviceName();
@@ -189,10 +233,19 @@ int main(int argc, char** argv) {
                    "refuse a render that needs more memory than this (bytes, or 512M, 4G, ...; "
                    "default: this machine's memory, " + byteText(physicalMemoryBytes()) + ")")
         ->transform(CLI::AsSizeValue(false));
+    app.add_option("--band-rows", options.bandRows,
+                   "render and write the image in bands of at most N rows (default: 16 Mi "
+                   "pixels a band for TGA, streamed to the file; the whole image for PNG)")
+        ->check(CLI::PositiveNumber);
+    app.add_flag("--quiet", options.quiet, "no progress bar on stderr");
+    app.add_option("--progress-after", options.progressAfter,
+                   "show the progress bar (on a terminal) for renders estimated at more than this "
+                   "many seconds")
+        ->capture_default_str();
     // --max-memory guards the image written to a file; --validate-thorough has been run over
     // the headless render paths only (tests/validation_test.cpp), not the preview's swapchain.
     for (const char* headlessOnly :
-         {"--stats", "--stats-json", "--max-memory", "--validate-thorough"})
+         {"--stats", "--stats-json", "--max-memory", "--validate-thorough", "--band-rows"})
         app.get_option(headlessOnly)->excludes(preview);
     try {
         app.parse(argc, argv);

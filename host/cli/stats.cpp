@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <ostream>
+#include <sys/resource.h>
 
 namespace rt {
 
@@ -19,6 +20,12 @@ std::string row(const char* phase, double ms) {
 
 }  // namespace
 
+std::uint64_t peakResidentBytes() {
+    rusage usage{};
+    if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+    return std::uint64_t(usage.ru_maxrss) * 1024;  // Linux gives kilobytes
+}
+
 void printStats(const RunStats& s, std::ostream& out) {
     const double pixels = double(s.width) * double(s.height);
     out << "device    " << s.device << " (" << s.driver << ")\n"
@@ -28,19 +35,23 @@ void printStats(const RunStats& s, std::ostream& out) {
         << "rays      " << s.report.primaryRays << " primary ("
         << (pixels > 0 ? double(s.report.primaryRays) / pixels : 0) << " a pixel), "
         << s.report.refinedPixels << " pixels refined\n"
+        << "bands     " << s.bands << " of at most " << s.bandRows << " rows; peak memory "
+        << s.peakRssBytes / (1024 * 1024) << " MiB (RSS)\n"
         << row("scene", s.scene) << row("setup", s.setup) << row("pipeline", s.report.pipelineMs)
         << row("render", s.report.renderMs) << row("  trace", s.report.traceMs)
         << row("readback", s.report.readbackMs) << row("write", s.write) << row("total", s.total);
-    for (const std::string& note : s.report.notes) out << "note      " << note << '\n';
+    for (const std::string& note : renderNotes(s.report)) out << "note      " << note << '\n';
 }
 
 void writeStatsJson(const RunStats& s, const std::filesystem::path& path) {
     const nlohmann::json json = {
         {"device", s.device},   {"driver", s.driver}, {"backend", s.backend},
         {"method", s.method},   {"width", s.width},   {"height", s.height},
-        {"spheres", s.spheres}, {"lights", s.lights}, {"notes", s.report.notes},
+        {"spheres", s.spheres}, {"lights", s.lights}, {"notes", renderNotes(s.report)},
         {"spp", s.spp},         {"primary_rays", s.report.primaryRays},
         {"refined_pixels", s.report.refinedPixels},
+        {"bands", s.bands},     {"band_rows", s.bandRows},
+        {"peak_rss_bytes", s.peakRssBytes},
         {"ms",
          {{"scene", s.scene},
           {"setup", s.setup},

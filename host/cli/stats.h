@@ -16,7 +16,11 @@ struct RunStats {
     double scene = 0, setup = 0;
     RenderReport report;
     double write = 0, total = 0;
+    int bands = 1, bandRows = 0;      // host/band_render.h: how the image went out
+    std::uint64_t peakRssBytes = 0;   // the process's peak resident memory, at the end
 };
+
+std::uint64_t peakResidentBytes();  // getrusage's ru_maxrss
 
 void printStats(const RunStats& stats, std::ostream& out);
 void writeStatsJson(const RunStats& stats, const std::filesystem::path& path);

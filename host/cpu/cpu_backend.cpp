@@ -24,7 +24,8 @@ public:
     Image render(const Scene& scene, const RenderSettings& settings,
                  RenderReport& report) override {
         const Timer timer;
-        Image image(scene.width, scene.height);
+        rows_ = resolveRows(settings.rows, scene.height);
+        Image image(scene.width, rows_.count);
         std::vector<std::uint8_t> flags(image.pixels.size(), 0);
         const Sampling& sampling = settings.sampling;
         const float threshold = sampling.threshold;
@@ -50,8 +51,10 @@ public:
         report.renderMs = timer.milliseconds();
         report.traceMs = report.renderMs;
         PixelCounts counts;
-        countPixels(flags, counts);
-        describeCounts(settings.method, counts, image, report);
+        countPixels(flags, image.width, rows_, counts);
+        describeCounts(settings.method, counts,
+                       std::uint64_t(image.width) * std::uint64_t(rows_.count - rows_.marginBelow - rows_.marginAbove),
+                       report);
         return image;
     }
 
@@ -68,10 +71,11 @@ private:
     void renderSampled(const Sampling& sampling, Image& image, std::vector<std::uint8_t>& flags,
                        RenderReport& report, const TracePixel& tracePixel) {
         const SampleLevels first = firstPass(sampling);
+        const unsigned firstRow = unsigned(rows_.first);
         report.primaryRays += cpu::parallelFor(std::size_t(image.height), threads_, [&](std::size_t row) {
             std::uint64_t rays = 0;
             for (int x = 0; x < image.width; ++x) {
-                const PixelResult r = tracePixel(glm::uvec2(x, row), first);
+                const PixelResult r = tracePixel(glm::uvec2(unsigned(x), firstRow + unsigned(row)), first);
                 image.at(x, int(row)) = r.rgb;
                 flags[row * std::size_t(image.width) + std::size_t(x)] = r.flags;
                 rays += r.rays;
@@ -83,8 +87,8 @@ private:
         report.refinedPixels += refine.size();
         Image refined = image;
         report.primaryRays += cpu::parallelFor(refine.size(), threads_, [&](std::size_t item) {
-            const glm::uvec2 pixel = refine[item];
-            const PixelResult r = tracePixel(pixel, adaptiveLevels());
+            const glm::uvec2 pixel = refine[item];  // in the band's rows
+            const PixelResult r = tracePixel(pixel + glm::uvec2(0, firstRow), adaptiveLevels());
             refined.at(int(pixel.x), int(pixel.y)) = r.rgb;
             flags[std::size_t(pixel.y) * std::size_t(image.width) + pixel.x] = r.flags;
             return std::uint64_t(r.rays);
@@ -108,6 +112,7 @@ private:
     }
 
     unsigned threads_;
+    Rows rows_;  // of the render in progress
 };
 
 }  // namespace

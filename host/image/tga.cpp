@@ -30,19 +30,32 @@ void appendTgaRow(const Rgb8* row, int width, std::vector<std::uint8_t>& out) {
 }
 
 void writeTga(const Image& image, AtomicFile& file) {
-    const auto header = tgaHeader(image.width, image.height);
-    file.write(std::as_bytes(std::span(header)));
-    // A band of rows at a time: bounded extra memory, few system calls.
-    constexpr std::size_t bandBytes = std::size_t(1) << 20;
-    std::vector<std::uint8_t> band;
-    band.reserve(bandBytes + std::size_t(image.width) * 3);
-    for (int y = 0; y < image.height; ++y) {
-        appendTgaRow(&image.at(0, y), image.width, band);
-        if (band.size() >= bandBytes || y + 1 == image.height) {
-            file.write(std::as_bytes(std::span(band)));
-            band.clear();
+    TgaWriter writer(file, image.width, image.height);
+    writer.writeRows(image);
+}
+
+TgaWriter::TgaWriter(AtomicFile& file, int width, int height)
+    : file_(file), width_(width), height_(height) {
+    const auto header = tgaHeader(width, height);
+    file_.write(std::as_bytes(std::span(header)));
+}
+
+void TgaWriter::writeRows(const Image& rows) {
+    if (rows.width != width_ || rows.height > height_ - rowsWritten_)
+        throw RuntimeError("TGA writer: " + std::to_string(rows.width) + " x " + std::to_string(rows.height) +
+                           " rows do not fit the " + std::to_string(width_) + " x " + std::to_string(height_) +
+                           " image after its " + std::to_string(rowsWritten_) + " rows");
+    // A chunk of rows at a time: bounded extra memory, few system calls.
+    constexpr std::size_t chunkBytes = std::size_t(1) << 20;
+    chunk_.reserve(chunkBytes + std::size_t(width_) * 3);
+    for (int y = 0; y < rows.height; ++y) {
+        appendTgaRow(&rows.at(0, y), rows.width, chunk_);
+        if (chunk_.size() >= chunkBytes || y + 1 == rows.height) {
+            file_.write(std::as_bytes(std::span(chunk_)));
+            chunk_.clear();
         }
     }
+    rowsWritten_ += rows.height;
 }
 
 }  // namespace rt

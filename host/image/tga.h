@@ -22,4 +22,18 @@ void appendTgaRow(const Rgb8* row, int width, std::vector<std::uint8_t>& out);
 
 void writeTga(const Image& image, AtomicFile& file);
 
+// Writes a TGA a band of rows at a time, from y = 0 up, as a banded render hands them on
+// (host/band_render.h): memory bounded by the band, not the image.
+class TgaWriter {
+public:
+    TgaWriter(AtomicFile& file, int width, int height);  // writes the header
+    void writeRows(const Image& rows);                   // the next rows.height rows
+    int rowsWritten() const { return rowsWritten_; }
+
+private:
+    AtomicFile& file_;
+    int width_, height_, rowsWritten_ = 0;
+    std::vector<std::uint8_t> chunk_;
+};
+
 }  // namespace rt

@@ -90,7 +90,8 @@ public:
     Image render(const Scene& scene, const RenderSettings& settings,
                  RenderReport& report) override {
         const Timer timer;
-        Image image(scene.width, scene.height);
+        rows_ = resolveRows(settings.rows, scene.height);
+        Image image(scene.width, rows_.count);
         std::vector<std::uint8_t> flags(image.pixels.size(), 0);
         report_ = &report;
         scene_ = &scene;
@@ -128,8 +129,10 @@ public:
         }
         report.renderMs = timer.milliseconds() - report.pipelineMs - report.readbackMs;
         PixelCounts counts;
-        countPixels(flags, counts);
-        describeCounts(settings.method, counts, image, report);
+        countPixels(flags, image.width, rows_, counts);
+        describeCounts(settings.method, counts,
+                       std::uint64_t(image.width) * std::uint64_t(rows_.count - rows_.marginBelow - rows_.marginAbove),
+                       report);
         context_.checkValidation();
         return image;
     }
@@ -207,21 +210,26 @@ private:
     // The most items one dispatch draws: fewer where each keeps a running sum.
     int maxItems(bool sums) const { return sums ? std::min(maxTilePixels_, maxSumItems) : maxTilePixels_; }
 
+    // Where pixel `at` of the whole image lies in the image of the rows being rendered.
+    std::size_t indexOf(glm::uvec2 at, const Image& image) const {
+        return std::size_t(at.y - unsigned(rows_.first)) * std::size_t(image.width) + at.x;
+    }
+
     // Sorts one traced pixel: into the image and its flags, or into the leftovers.
     // `tracedInDouble`: auto's second pass, whose pixels are uncertain by definition.
-    static void take(std::uint32_t pixel, glm::uvec2 at, Image& image,
-                     std::vector<std::uint8_t>& flags, Leftovers& left, bool tracedInDouble) {
+    void take(std::uint32_t pixel, glm::uvec2 at, Image& image, std::vector<std::uint8_t>& flags,
+              Leftovers& left, bool tracedInDouble) const {
         std::uint8_t f = flagsOf(pixel);
         if (f & RT_FLAG_LOOP_LIMIT) {
             left.unfinished.push_back(packPosition(at.x, at.y));
             return;
         }
-        image.at(int(at.x), int(at.y)) = rgbOf(pixel);
+        image.pixels[indexOf(at, image)] = rgbOf(pixel);
         if (tracedInDouble)
             f |= RT_FLAG_UNCERTAIN | flagTracedInDouble;
         else if (f & RT_FLAG_UNCERTAIN)
             left.uncertain.push_back(packPosition(at.x, at.y));
-        flags[std::size_t(at.y) * std::size_t(image.width) + at.x] = f;
+        flags[indexOf(at, image)] = f;
     }
 
     // One method's sampling: the first pass over every pixel, then adaptive sampling's refine
@@ -244,7 +252,8 @@ private:
     std::vector<std::uint32_t> refineList(const Image& image) {
         const Timer timer;
         std::vector<std::uint32_t> list;
-        for (const glm::uvec2 p : pixelsToRefine(image, sampling_.threshold)) list.push_back(packPosition(p.x, p.y));
+        for (const glm::uvec2 p : pixelsToRefine(image, sampling_.threshold))
+            list.push_back(packPosition(p.x, p.y + unsigned(rows_.first)));
         report_->refinedPixels += list.size();
         report_->traceMs += timer.milliseconds();  // the host's share of the work
         return list;
@@ -261,7 +270,8 @@ private:
         const int tileHeight = std::min(image.height, items / tileWidth);
         DeviceScene deviceScene(context_, pipeline, buffers,
                                 std::size_t(tileWidth) * std::size_t(tileHeight), cells.size() > 1, false);
-        for (const Tile& tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
+        for (Tile tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
+            tile.y += rows_.first;  // the kernel draws pixels of the whole image
             for (std::size_t k = 0; k < cells.size(); ++k) {
                 const std::uint32_t sampleFlags = (k == 0 ? RT_SAMPLE_FIRST : 0u) |
                                                   (k + 1 == cells.size() ? RT_SAMPLE_LAST : 0u);
@@ -333,15 +343,14 @@ private:
                      Image& image, std::vector<std::uint8_t>& flags, const CpuTwin& cpuTwin,
                      const std::string& why) {
         if (positions.empty()) return;
-        report_->notes.push_back(why + ": " + std::to_string(positions.size()) +
-                                 " pixels traced on the CPU");
+        report_->pixelsOnCpu[why] += positions.size();
         const Timer timer;
         const unsigned threads = positions.size() > 1024 ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
         report_->primaryRays += cpu::parallelFor(positions.size(), threads, [&](std::size_t i) {
             const glm::uvec2 at = unpackPosition(positions[i]);
             const PixelResult r = cpuTwin(at, levels);
-            image.at(int(at.x), int(at.y)) = r.rgb;
-            flags[std::size_t(at.y) * std::size_t(image.width) + at.x] = r.flags;
+            image.pixels[indexOf(at, image)] = r.rgb;
+            flags[indexOf(at, image)] = r.flags;
             return std::uint64_t(r.rays);
         });
         report_->traceMs += timer.milliseconds();
@@ -402,6 +411,7 @@ private:
     RenderReport* report_ = nullptr;  // the render in progress
     const Scene* scene_ = nullptr;    // and its scene
     Sampling sampling_;               // and its sampling
+    Rows rows_;                       // and the rows it draws
 };
 
 }  // namespace
