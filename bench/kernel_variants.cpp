@@ -4,6 +4,7 @@
 // repeats for each variant and sphere count, and its ratio to the storage buffer's; all
 // variants run in one process, one after the other, so the ratios compare like with like.
 #include "errors.h"
+#include "exit_code.h"
 #include "scene/random_scene.h"
 #include "timer.h"
 #include "vulkan/buffer.h"
@@ -30,6 +31,44 @@ namespace {
 
 using namespace rt;
 using namespace rt::vulkan;
+
+// One recorded dispatch of a pipeline (push constants: three words), with the barrier that
+// makes its writes visible to the host, and a fence to wait for each run.
+struct RecordedDispatch {
+    RecordedDispatch(const Context& context, const vk::raii::Pipeline& pipeline,
+                     const vk::raii::PipelineLayout& layout, const vk::raii::DescriptorSet& set,
+                     std::array<std::uint32_t, 3> push, std::array<std::uint32_t, 2> groups)
+        : context(context),
+          pool(context.device, vk::CommandPoolCreateInfo{.queueFamilyIndex = context.queueFamily}),
+          commands(context.device, vk::CommandBufferAllocateInfo{.commandPool = *pool,
+                                                                 .level = vk::CommandBufferLevel::ePrimary,
+                                                                 .commandBufferCount = 1}),
+          fence(context.device, vk::FenceCreateInfo{}) {
+        const vk::raii::CommandBuffer& command = commands[0];
+        command.begin({});
+        command.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
+        command.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout, 0, *set, {});
+        command.pushConstants<std::uint32_t>(*layout, vk::ShaderStageFlagBits::eCompute, 0, push);
+        command.dispatch(groups[0], groups[1], 1);
+        const vk::MemoryBarrier toHost{.srcAccessMask = vk::AccessFlagBits::eShaderWrite,
+                                       .dstAccessMask = vk::AccessFlagBits::eHostRead};
+        command.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader, vk::PipelineStageFlagBits::eHost,
+                                {}, toHost, {}, {});
+        command.end();
+    }
+
+    void run() const {
+        context.queue.submit(vk::SubmitInfo{.commandBufferCount = 1, .pCommandBuffers = &*commands[0]}, *fence);
+        if (context.device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+            throw RuntimeError("waiting for the device failed");
+        context.device.resetFences(*fence);
+    }
+
+    const Context& context;
+    vk::raii::CommandPool pool;
+    vk::raii::CommandBuffers commands;
+    vk::raii::Fence fence;
+};
 
 enum class Data { storage, uniform, texel };
 
@@ -140,32 +179,12 @@ std::pair<double, std::uint64_t> measure(const Context& context, const Variant& 
                                                    .pBufferInfo = &pixelInfo}};
     context.device.updateDescriptorSets(writes, {});
 
-    const vk::raii::CommandPool commandPool(context.device,
-                                            vk::CommandPoolCreateInfo{.queueFamilyIndex = context.queueFamily});
-    vk::raii::CommandBuffers commands(context.device, vk::CommandBufferAllocateInfo{
-                                                          .commandPool = *commandPool,
-                                                          .level = vk::CommandBufferLevel::ePrimary,
-                                                          .commandBufferCount = 1});
-    const vk::raii::CommandBuffer& command = commands[0];
-    command.begin({});
-    command.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
-    command.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout, 0, *sets[0], {});
-    const std::array<std::uint32_t, 3> push{width, height, count};
-    command.pushConstants<std::uint32_t>(*layout, vk::ShaderStageFlagBits::eCompute, 0, push);
-    command.dispatch(width / 8, height / 8, 1);
-    const vk::MemoryBarrier toHost{.srcAccessMask = vk::AccessFlagBits::eShaderWrite,
-                                   .dstAccessMask = vk::AccessFlagBits::eHostRead};
-    command.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader, vk::PipelineStageFlagBits::eHost,
-                            {}, toHost, {}, {});
-    command.end();
-    const vk::raii::Fence fence(context.device, vk::FenceCreateInfo{});
+    const RecordedDispatch dispatch(context, pipeline, layout, sets[0], {width, height, count},
+                                    {width / 8, height / 8});
     std::vector<double> times;
     for (int r = 0; r <= repeats; ++r) {  // the first run compiles: it is not counted
         const Timer timer;
-        context.queue.submit(vk::SubmitInfo{.commandBufferCount = 1, .pCommandBuffers = &*command}, *fence);
-        if (context.device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
-            throw RuntimeError("waiting for the device failed");
-        context.device.resetFences(*fence);
+        dispatch.run();
         if (r > 0) times.push_back(timer.milliseconds());
     }
     std::ranges::sort(times);
@@ -209,27 +228,7 @@ std::pair<std::uint32_t, std::uint32_t> loopCounts(const Context& context, std::
         vk::WriteDescriptorSet{.dstSet = *sets[0], .dstBinding = 1, .descriptorCount = 1,
                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &info},
         {});
-    const vk::raii::CommandPool commandPool(context.device,
-                                            vk::CommandPoolCreateInfo{.queueFamilyIndex = context.queueFamily});
-    vk::raii::CommandBuffers commands(context.device, vk::CommandBufferAllocateInfo{
-                                                          .commandPool = *commandPool,
-                                                          .level = vk::CommandBufferLevel::ePrimary,
-                                                          .commandBufferCount = 1});
-    commands[0].begin({});
-    commands[0].bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
-    commands[0].bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout, 0, *sets[0], {});
-    const std::array<std::uint32_t, 3> push{0, 0, count};
-    commands[0].pushConstants<std::uint32_t>(*layout, vk::ShaderStageFlagBits::eCompute, 0, push);
-    commands[0].dispatch(1, 1, 1);
-    const vk::MemoryBarrier toHost{.srcAccessMask = vk::AccessFlagBits::eShaderWrite,
-                                   .dstAccessMask = vk::AccessFlagBits::eHostRead};
-    commands[0].pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader,
-                                vk::PipelineStageFlagBits::eHost, {}, toHost, {}, {});
-    commands[0].end();
-    const vk::raii::Fence fence(context.device, vk::FenceCreateInfo{});
-    context.queue.submit(vk::SubmitInfo{.commandBufferCount = 1, .pCommandBuffers = &*commands[0]}, *fence);
-    if (context.device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
-        throw RuntimeError("waiting for the device failed");
+    RecordedDispatch(context, pipeline, layout, sets[0], {0, 0, count}, {1, 1}).run();
     const auto* result = static_cast<const std::uint32_t*>(counts.read());
     return {result[0], result[1]};
 }
@@ -278,13 +277,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const InputError& error) {
-        std::cerr << "raytrace-kernel-variants: " << error.what() << '\n';
-        return exitInputError;
-    } catch (const std::exception& error) {
-        std::cerr << "raytrace-kernel-variants: " << error.what() << '\n';
-        return exitRuntimeError;
-    }
+    return rt::exitCodeOf("raytrace-kernel-variants", [&] { return run(argc, argv); });
 }

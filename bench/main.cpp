@@ -1,6 +1,7 @@
 // raytrace-bench: renders scenes x peers x methods x samplings in this process and writes
 // DIR/results.csv for bench/plot.py. Where exceptions become exit codes.
 #include "errors.h"
+#include "exit_code.h"
 #include "fma_ceiling.h"
 #include "image/atomic_file.h"
 #include "image/temporary_files.h"
@@ -126,13 +127,5 @@ int main(int argc, char** argv) {
         const int code = app.exit(e);
         return code == 0 ? 0 : exitInputError;
     }
-    try {
-        return run(options);
-    } catch (const InputError& e) {
-        std::cerr << "raytrace-bench: " << e.what() << '\n';
-        return exitInputError;
-    } catch (const std::exception& e) {
-        std::cerr << "raytrace-bench: " << e.what() << '\n';
-        return exitRuntimeError;
-    }
+    return exitCodeOf("raytrace-bench", [&] { return run(options); });
 }

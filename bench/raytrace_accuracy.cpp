@@ -4,6 +4,7 @@
 // scene, method and backend, and with --markdown the table docs/accuracy.md holds.
 #include "backend.h"
 #include "errors.h"
+#include "exit_code.h"
 #include "image/compare.h"
 #include "image/write_image.h"
 #include "method.h"
@@ -166,13 +167,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const InputError& error) {
-        std::cerr << "raytrace-accuracy: " << error.what() << '\n';
-        return exitInputError;
-    } catch (const std::exception& error) {
-        std::cerr << "raytrace-accuracy: " << error.what() << '\n';
-        return exitRuntimeError;
-    }
+    return rt::exitCodeOf("raytrace-accuracy", [&] { return run(argc, argv); });
 }

@@ -3,6 +3,7 @@
 #include "band_render.h"
 #include "cli/stats.h"
 #include "errors.h"
+#include "exit_code.h"
 #include "image/atomic_file.h"
 #include "image/temporary_files.h"
 #include "image/tga.h"
@@ -253,16 +254,5 @@ int main(int argc, char** argv) {
         const int code = app.exit(error);
         return code == 0 ? 0 : exitInputError;
     }
-    try {
-        return run(options);
-    } catch (const InputError& error) {
-        std::cerr << "raytrace: " << error.what() << '\n';
-        return exitInputError;
-    } catch (const std::bad_alloc&) {  // where the amount asked for is not known
-        std::cerr << "raytrace: out of memory\n";
-        return exitRuntimeError;
-    } catch (const std::exception& error) {
-        std::cerr << "raytrace: " << error.what() << '\n';
-        return exitRuntimeError;
-    }
+    return exitCodeOf("raytrace", [&] { return run(options); });
 }
