@@ -60,6 +60,11 @@ TEST(CliBands, BandsBoundTheMemoryByTheBandNotTheImage) {
         peak[rows] = double(statsOf(json)["peak_rss_bytes"]);
     }
     EXPECT_EQ(test::readText(directory / "128.tga"), test::readText(directory / "4096.tga"));
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer's shadow memory and its quarantine of freed blocks (2.7 GB resident in
+    // both runs here) swamp the image: the default build measures the memory.
+    return;
+#endif
     // Measured 185 MB against 88 MB; at least the image's 48 MiB must be the difference.
     EXPECT_LT(peak["128"], peak["4096"] - 48.0 * 1024 * 1024) << peak["128"] << " " << peak["4096"];
 }
