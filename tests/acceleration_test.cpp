@@ -64,6 +64,18 @@ TEST(Acceleration, AutoBuildsATreeFromTheCrossoverOn) {
     EXPECT_FALSE(usesBvh(0, Accel::bvh));  // nothing to build a tree over
 }
 
+TEST(Acceleration, StatsSayWhichAndWhy) {
+    const Scene few = randomScene({.seed = 2, .spheres = 3, .width = 8, .height = 8});
+    const Scene many = randomScene({.seed = 2, .spheres = 64, .width = 8, .height = 8});
+    EXPECT_EQ(describeAcceleration(prepareSeed(few), Accel::automatic),
+              "accel: none, every ray tests all 3 spheres (auto: a BVH pays from 8 spheres on)");
+    EXPECT_TRUE(describeAcceleration(prepareSeed(few, Accel::bvh), Accel::bvh).starts_with("accel: bvh of "));
+    EXPECT_TRUE(describeAcceleration(prepareSeed(few, Accel::bvh), Accel::bvh).ends_with(" over 3 spheres (--accel bvh)"));
+    EXPECT_TRUE(describeAcceleration(prepareSeed(many), Accel::automatic).ends_with(" over 64 spheres (auto: 8 spheres or more)"));
+    EXPECT_EQ(describeAcceleration(prepareSeed(many, Accel::none), Accel::none),
+              "accel: none, every ray tests all 64 spheres (--accel none)");
+}
+
 TEST(Acceleration, TheTreeKeepsEverySphereAndItsFileOrder) {
     const Scene scene = sceneFor({27, 300, 100, 100, 20});
     const SceneBuffers buffers = prepareReference<float>(scene, Accel::bvh);

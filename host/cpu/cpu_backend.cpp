@@ -31,7 +31,7 @@ public:
         const float threshold = sampling.threshold;
         switch (settings.method) {
         case Method::seed: {
-            const SceneBuffers buffers = prepared(prepareSeed(scene, settings.accel), report);
+            const SceneBuffers buffers = prepared(prepareSeed(scene, settings.accel), settings.accel, report);
             renderSampled(sampling, image, flags, report, [&](glm::uvec2 pixel, const SampleLevels& levels) {
                 return cpu::seedPixel(buffers, pixel, levels, threshold);
             });
@@ -40,7 +40,7 @@ public:
         case Method::robust: renderReference<float>(scene, settings, image, flags, report); break;
         case Method::float64: renderReference<double>(scene, settings, image, flags, report); break;
         case Method::automatic: {
-            const SceneBuffers buffers = prepared(prepareReference<float>(scene, settings.accel), report);
+            const SceneBuffers buffers = prepared(prepareReference<float>(scene, settings.accel), settings.accel, report);
             const SceneBuffers64 buffers64 = prepareReference<double>(scene, settings.accel);
             renderSampled(sampling, image, flags, report, [&](glm::uvec2 pixel, const SampleLevels& levels) {
                 return cpu::automaticPixel(buffers, buffers64, pixel, levels, threshold);
@@ -97,15 +97,15 @@ private:
     }
 
     template <class Real>
-    static SceneBuffersOf<Real> prepared(SceneBuffersOf<Real> buffers, RenderReport& report) {
-        report.notes.push_back(describeAcceleration(buffers));
+    static SceneBuffersOf<Real> prepared(SceneBuffersOf<Real> buffers, Accel asked, RenderReport& report) {
+        report.notes.push_back(describeAcceleration(buffers, asked));
         return buffers;
     }
 
     template <class Real>
     void renderReference(const Scene& scene, const RenderSettings& settings, Image& image,
                          std::vector<std::uint8_t>& flags, RenderReport& report) {
-        const SceneBuffersOf<Real> buffers = prepared(prepareReference<Real>(scene, settings.accel), report);
+        const SceneBuffersOf<Real> buffers = prepared(prepareReference<Real>(scene, settings.accel), settings.accel, report);
         renderSampled(settings.sampling, image, flags, report, [&](glm::uvec2 pixel, const SampleLevels& levels) {
             return cpu::referencePixel(buffers, pixel, levels, settings.sampling.threshold);
         });

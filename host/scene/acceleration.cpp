@@ -108,16 +108,20 @@ void accelerate(SceneBuffersOf<Real>& buffers, AccelFor kind, Accel accel) {
 }
 
 template <class Real>
-std::string describeAcceleration(const SceneBuffersOf<Real>& buffers) {
+std::string describeAcceleration(const SceneBuffersOf<Real>& buffers, Accel asked) {
+    const std::string crossover = std::to_string(bvhCrossover);
+    const std::string why = asked != Accel::automatic ? std::string(" (--accel ") + accelName(asked) + ")"
+                            : buffers.nodes.empty()  ? " (auto: a BVH pays from " + crossover + " spheres on)"
+                                                     : " (auto: " + crossover + " spheres or more)";
     if (buffers.nodes.empty())
         return "accel: none, every ray tests all " + std::to_string(buffers.spheres.size()) +
-               " spheres";
+               " spheres" + why;
     return "accel: bvh of " + std::to_string(buffers.nodes.size()) + " nodes over " +
-           std::to_string(buffers.spheres.size()) + " spheres";
+           std::to_string(buffers.spheres.size()) + " spheres" + why;
 }
 
-template std::string describeAcceleration<float>(const SceneBuffersOf<float>&);
-template std::string describeAcceleration<double>(const SceneBuffersOf<double>&);
+template std::string describeAcceleration<float>(const SceneBuffersOf<float>&, Accel);
+template std::string describeAcceleration<double>(const SceneBuffersOf<double>&, Accel);
 template void accelerate<float>(SceneBuffersOf<float>&, AccelFor, Accel);
 template void accelerate<double>(SceneBuffersOf<double>&, AccelFor, Accel);
 

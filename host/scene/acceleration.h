@@ -24,8 +24,9 @@ bool usesBvh(std::size_t sphereCount, Accel accel);
 template <class Real>
 void accelerate(SceneBuffersOf<Real>& buffers, AccelFor kind, Accel accel);
 
-// For --stats: "bvh: 341 nodes over 512 spheres" or "no bvh: 3 spheres".
+// For --stats, which and why: "accel: bvh of 977 nodes over 512 spheres (auto: 8 spheres or
+// more)", "accel: none, every ray tests all 3 spheres (auto: a BVH pays from 8 spheres on)".
 template <class Real>
-std::string describeAcceleration(const SceneBuffersOf<Real>& buffers);
+std::string describeAcceleration(const SceneBuffersOf<Real>& buffers, Accel asked);
 
 }  // namespace rt

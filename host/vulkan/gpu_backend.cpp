@@ -96,6 +96,7 @@ public:
         report_ = &report;
         scene_ = &scene;
         sampling_ = settings.sampling;
+        accel_ = settings.accel;
         const float threshold = sampling_.threshold;
         if (!batch_.hasTimestamps()) report.notes.emplace_back(noTimestamps);
         if (std::exchange(firstRender_, false)) report.notes.push_back(pipelineCache_.note());
@@ -181,7 +182,7 @@ private:
             throw InputError(scene_->source + ": a loop of " + std::to_string(longest) +
                              " iterations would be cut short on lavapipe, which stops loops at "
                              "65535 (--backend cpu has no such limit)");
-        if (describe) report_->notes.push_back(describeAcceleration(buffers));
+        if (describe) report_->notes.push_back(describeAcceleration(buffers, accel_));
         return buffers;
     }
 
@@ -412,6 +413,7 @@ private:
     const Scene* scene_ = nullptr;    // and its scene
     Sampling sampling_;               // and its sampling
     Rows rows_;                       // and the rows it draws
+    Accel accel_ = Accel::automatic;  // and the acceleration asked for
 };
 
 }  // namespace
