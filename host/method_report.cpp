@@ -14,29 +14,22 @@ std::string share(std::uint64_t part, std::uint64_t whole) {
     return text;
 }
 
-void countFlags(std::uint8_t f, PixelCounts& counts) {
-    if (f & flagTracedInDouble)
-        counts.addRetraced(f);
-    else
-        counts.add(f);
-}
-
 }  // namespace
 
-void countPixels(const std::vector<std::uint8_t>& flags, int width, const Rows& rows,
-                 PixelCounts& counts) {
+void tallyPixels(Method method, const std::vector<std::uint8_t>& flags, int width, const Rows& rows,
+                 RenderReport& report) {
     const auto begin = flags.begin() + std::ptrdiff_t(rows.marginBelow) * width;
     const auto end = flags.end() - std::ptrdiff_t(rows.marginAbove) * width;
-    for (auto f = begin; f < end; ++f) countFlags(*f, counts);
-}
-
-void describeCounts(Method method, const PixelCounts& counts, std::uint64_t pixels,
-                    RenderReport& report) {
+    PixelTally tally{.pixels = std::uint64_t(end - begin)};
+    for (auto f = begin; f < end; ++f) {
+        // A pixel float flagged and traced again in double: the double trace's cap flag counts.
+        const bool retraced = *f & flagTracedInDouble;
+        tally.uncertain += retraced || (*f & RT_FLAG_UNCERTAIN);
+        tally.traced64 += retraced;
+        tally.capped += (*f & RT_FLAG_BOUNCE_CAP) != 0;
+    }
     report.method = method;
-    report.tally = {.pixels = pixels,
-                    .uncertain = counts.uncertain,
-                    .traced64 = counts.traced64,
-                    .capped = counts.capped};
+    report.tally = tally;
 }
 
 std::vector<std::string> countNotes(Method method, const PixelTally& t) {

@@ -50,11 +50,7 @@ public:
         }
         report.renderMs = timer.milliseconds();
         report.traceMs = report.renderMs;
-        PixelCounts counts;
-        countPixels(flags, image.width, rows_, counts);
-        describeCounts(settings.method, counts,
-                       std::uint64_t(image.width) * std::uint64_t(rows_.count - rows_.marginBelow - rows_.marginAbove),
-                       report);
+        tallyPixels(settings.method, flags, image.width, rows_, report);
         return image;
     }
 

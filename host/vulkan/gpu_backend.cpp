@@ -129,11 +129,7 @@ public:
         case Method::automatic: renderAutomatic(scene, settings.accel, image, flags); break;
         }
         report.renderMs = timer.milliseconds() - report.pipelineMs - report.readbackMs;
-        PixelCounts counts;
-        countPixels(flags, image.width, rows_, counts);
-        describeCounts(settings.method, counts,
-                       std::uint64_t(image.width) * std::uint64_t(rows_.count - rows_.marginBelow - rows_.marginAbove),
-                       report);
+        tallyPixels(settings.method, flags, image.width, rows_, report);
         context_.checkValidation();
         return image;
     }
