@@ -36,15 +36,19 @@ constexpr int maxSumItems = 1 << 20;
 
 constexpr std::string_view noTimestamps = "the device has no timestamps: trace time is wall-clock";
 
-// shaders/loop_budget.glsl: on lavapipe a subgroup may run 65535 loop iterations in all, so
-// each invocation gets its share, less a margin for the loops it still enters after running
-// out (one check each, at most 16 loop sites); elsewhere there is no such limit.
+// lavapipe ends a subgroup's loops, without a word, once they have run 65535 iterations in all.
+constexpr std::uint32_t lavapipeLoopLimit = 65535;
+bool endsLoopsEarly(const Context& context) { return context.info.name.starts_with("llvmpipe"); }
+
+// shaders/loop_budget.glsl: on lavapipe each invocation gets its share of the loop limit, less
+// a margin for the loops it still enters after running out (one check each, at most 16 loop
+// sites); elsewhere there is no such limit.
 std::uint32_t loopBudgetOf(const Context& context) {
-    if (!context.info.name.starts_with("llvmpipe")) return 0xFFFFFFFFu;
+    if (!endsLoopsEarly(context)) return 0xFFFFFFFFu;
     const auto chain = context.physicalDevice.getProperties2<vk::PhysicalDeviceProperties2,
                                                              vk::PhysicalDeviceSubgroupProperties>();
     const std::uint32_t lanes = std::max(1u, chain.get<vk::PhysicalDeviceSubgroupProperties>().subgroupSize);
-    return (65535 - 16 * lanes) / lanes;
+    return (lavapipeLoopLimit - 16 * lanes) / lanes;
 }
 
 template <class Real>
@@ -126,7 +130,7 @@ public:
                           });
             break;
         }
-        case Method::automatic: renderAutomatic(scene, settings.accel, image, flags); break;
+        case Method::automatic: renderAutomatic(scene, image, flags); break;
         }
         report.renderMs = timer.milliseconds() - report.pipelineMs - report.readbackMs;
         tallyPixels(settings.method, flags, image.width, rows_, report);
@@ -170,11 +174,11 @@ private:
                              context_.info.name + " reads at most " +
                              std::to_string(context_.limits.maxTexelBufferElements) +
                              " from a buffer (--backend cpu has no such limit)");
-        // lavapipe ends any loop after 65535 iterations without a word: a loop over the spheres
-        // (no BVH), the lights or the nodes of one walk must stay below that.
+        // A loop over the spheres (no BVH), the lights or the nodes of one walk must stay below
+        // lavapipe's limit even with the whole budget.
         const std::size_t longest = std::max({buffers.nodes.empty() ? buffers.spheres.size() : 0,
                                               buffers.lights.size(), buffers.nodes.size()});
-        if (context_.info.name.starts_with("llvmpipe") && longest > 65535)
+        if (endsLoopsEarly(context_) && longest > lavapipeLoopLimit)
             throw InputError(scene_->source + ": a loop of " + std::to_string(longest) +
                              " iterations would be cut short on lavapipe, which stops loops at "
                              "65535 (--backend cpu has no such limit)");
@@ -230,18 +234,27 @@ private:
     }
 
     // One method's sampling: the first pass over every pixel, then adaptive sampling's refine
-    // pass over the pixels whose neighbours differ; after each, the CPU twin finishes the pixels
-    // the device could not.
-    template <class Real, class CpuTwin>
-    void renderSampled(Kernel kernel, const SceneBuffersOf<Real>& buffers, Image& image,
-                       std::vector<std::uint8_t>& flags, const CpuTwin& cpuTwin) {
+    // pass over the pixels whose neighbours differ; after each, finish(leftovers, levels) deals
+    // with the pixels the pass left.
+    template <class Real, class Finish>
+    void renderPasses(Kernel kernel, const SceneBuffersOf<Real>& buffers, Image& image,
+                      std::vector<std::uint8_t>& flags, const Finish& finish) {
         Leftovers left;
         renderTiles(kernel, buffers, firstPass(sampling_), image, flags, left);
-        finishOnCpu(left.unfinished, firstPass(sampling_), image, flags, cpuTwin, loopLimit());
+        finish(left, firstPass(sampling_));
         if (!sampling_.adaptive) return;
         left = {};
         renderList(kernel, buffers, refineList(image), adaptiveLevels(), image, flags, left, false);
-        finishOnCpu(left.unfinished, adaptiveLevels(), image, flags, cpuTwin, loopLimit());
+        finish(left, adaptiveLevels());
+    }
+
+    // A method traced whole by one kernel: the CPU twin finishes the pixels the device could not.
+    template <class Real, class CpuTwin>
+    void renderSampled(Kernel kernel, const SceneBuffersOf<Real>& buffers, Image& image,
+                       std::vector<std::uint8_t>& flags, const CpuTwin& cpuTwin) {
+        renderPasses(kernel, buffers, image, flags, [&](const Leftovers& left, const SampleLevels& levels) {
+            finishOnCpu(left.unfinished, levels, image, flags, cpuTwin, loopLimit());
+        });
     }
 
     // Adaptive sampling's choice, made on the host from the whole one-ray image, so that a
@@ -360,16 +373,12 @@ private:
     // those few pixels in less time than compiling the double kernel takes (about 20 ms), with
     // the same bytes; on a device without shaderFloat64 it has to. Adaptive sampling refines the
     // result, again float first and double where flagged.
-    void renderAutomatic(const Scene& scene, Accel accel, Image& image, std::vector<std::uint8_t>& flags) {
-        const SceneBuffers buffers = prepared(prepareReference<float>(scene, accel));
-        const SceneBuffers64 buffers64 = prepared(prepareReference<double>(scene, accel), false);
-        Leftovers left;
-        renderTiles(Kernel::robust, buffers, firstPass(sampling_), image, flags, left);
-        finishAutomatic(buffers, buffers64, left, firstPass(sampling_), image, flags);
-        if (!sampling_.adaptive) return;
-        left = {};
-        renderList(Kernel::robust, buffers, refineList(image), adaptiveLevels(), image, flags, left, false);
-        finishAutomatic(buffers, buffers64, left, adaptiveLevels(), image, flags);
+    void renderAutomatic(const Scene& scene, Image& image, std::vector<std::uint8_t>& flags) {
+        const SceneBuffers buffers = prepared(prepareReference<float>(scene, accel_));
+        const SceneBuffers64 buffers64 = prepared(prepareReference<double>(scene, accel_), false);
+        renderPasses(Kernel::robust, buffers, image, flags, [&](const Leftovers& left, const SampleLevels& levels) {
+            finishAutomatic(buffers, buffers64, left, levels, image, flags);
+        });
     }
 
     void finishAutomatic(const SceneBuffers& buffers, const SceneBuffers64& buffers64,
