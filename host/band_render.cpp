@@ -3,7 +3,6 @@
 #include "timer.h"
 
 #include <algorithm>
-#include <cstring>
 
 namespace rt {
 
@@ -12,8 +11,7 @@ namespace {
 // Rows [first, first + count) cut out of a render of rows [from, ...).
 Image cropRows(const Image& rendered, int from, int first, int count) {
     Image band(rendered.width, count);
-    std::memcpy(band.pixels.data(), &rendered.at(0, first - from),
-                std::size_t(count) * std::size_t(rendered.width) * sizeof(Rgb8));
+    band.copyRows(rendered, first - from, count, 0);
     return band;
 }
 

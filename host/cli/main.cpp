@@ -150,8 +150,7 @@ int run(const Options& options) {
                           writeImage(band, format, file);
                       } else {
                           if (whole.pixels.empty()) whole = Image(scene.width, scene.height);
-                          std::copy(band.pixels.begin(), band.pixels.end(),
-                                    whole.pixels.begin() + std::ptrdiff_t(firstRow) * scene.width);
+                          whole.copyRows(band, 0, band.height, firstRow);
                       }
                       stats.write += writeTimer.milliseconds();
                   });

@@ -3,6 +3,7 @@
 
 #include "errors.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <new>
@@ -30,6 +31,11 @@ struct Image {
         return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)];
     }
     friend bool operator==(const Image&, const Image&) = default;
+
+    // Copies `count` whole rows from `source`'s row `sourceRow` to this image's row `row`.
+    void copyRows(const Image& source, int sourceRow, int count, int row) {
+        std::copy_n(&source.at(0, sourceRow), std::size_t(count) * std::size_t(width), &at(0, row));
+    }
 
 private:
     static std::vector<Rgb8> allocatePixels(int w, int h) {
