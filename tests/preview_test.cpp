@@ -113,11 +113,21 @@ protected:
     // Asks it to quit as a user would, and checks it exits cleanly: exit code 0, nothing on
     // stderr (no validation message, no error).
     void quitWith(const test::XWindow& window, const std::string& key) {
-        window.key(key);
+        window.press(key);
         ASSERT_TRUE(test::waitUntil([&] { return !preview->running(); })) << "it did not quit";
         const test::ProcessResult result = preview->wait();
         EXPECT_EQ(result.exitCode, 0) << result.err;
         EXPECT_EQ(result.err, "");
+    }
+
+    // A failure that came as an exception (an xdotool refusal) says nothing of the preview
+    // itself: whether it still runs, and what it printed, tell a crash from a slow window.
+    void TearDown() override {
+        if (!HasFailure() || !preview) return;
+        const bool running = preview->running();
+        ADD_FAILURE() << "the preview " << (running ? "still runs" : "has exited")
+                      << "; it printed: " << preview->out() << "\nand on stderr: "
+                      << preview->err();
     }
 
     test::Xvfb x;
@@ -156,7 +166,7 @@ TEST_F(Preview, FollowsTheSceneFileAndKeepsTheLastGoodImageOnAnError) {
     writeScene(second);
     EXPECT_TRUE(shows(window, render(second)));
     EXPECT_EQ(window.title().find("error"), std::string::npos) << window.title();
-    window.key("q");
+    window.press("q");
     ASSERT_TRUE(test::waitUntil([&] { return !preview->running(); }));
     const test::ProcessResult result = preview->wait();
     EXPECT_EQ(result.exitCode, 0) << result.err;

@@ -2,12 +2,10 @@
 
 #include "image/read_image.h"
 
-#include <chrono>
 #include <csignal>
 #include <fcntl.h>
 #include <poll.h>
 #include <stdexcept>
-#include <thread>
 #include <unistd.h>
 
 namespace rt::test {
@@ -90,22 +88,16 @@ std::optional<Image> XWindow::screenshot() const {
     }
 }
 
-// xdotool fails now and then while the window is busy (seen under ASan on a loaded machine:
-// the preview tests failed on an uncaught xdotool error in 3 of 9 runs). Like every wait
-// here, it tries again until a generous deadline rather than failing on the first refusal.
 void XWindow::xdotool(std::vector<std::string> arguments) const {
     arguments.insert(arguments.begin(), "xdotool");
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    for (;;) {
-        const ProcessResult result = x_->run(arguments);
-        if (result.exitCode == 0) return;
-        if (std::chrono::steady_clock::now() > deadline)
-            throw std::runtime_error(arguments[1] + " failed: " + result.err);
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
+    const ProcessResult result = x_->run(arguments);
+    if (result.exitCode != 0) throw std::runtime_error(arguments[1] + " failed: " + result.err);
 }
 
 void XWindow::key(const std::string& keysym) const { xdotool({"key", "--window", id_, keysym}); }
+void XWindow::press(const std::string& keysym) const {
+    xdotool({"keydown", "--window", id_, keysym});
+}
 
 void XWindow::resize(int width, int height) const {
     xdotool({"windowsize", id_, std::to_string(width), std::to_string(height)});

@@ -40,6 +40,9 @@ public:
     // window changing under it).
     std::optional<Image> screenshot() const;
     void key(const std::string& keysym) const;  // xdotool's names: q, Escape, F1, plus
+    // The press alone, for a key that closes the window: the preview acts on the press, so
+    // a release would find no window and xdotool would fail (BadWindow) though all went well.
+    void press(const std::string& keysym) const;
     void resize(int width, int height) const;
     void unmap() const;
     void map() const;
