@@ -71,12 +71,12 @@ rt_add_kernel(traceDoubleSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64)
 
 # ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------
 add_library(raytracer STATIC
-  host/backend.cpp
-  host/band_render.cpp
-  host/method.cpp
-  host/method_report.cpp
-  host/supersampling.cpp
-  host/render_memory.cpp
+  host/render/backend.cpp
+  host/render/band_render.cpp
+  host/render/method.cpp
+  host/render/method_report.cpp
+  host/render/supersampling.cpp
+  host/render/render_memory.cpp
   host/scene/parse.cpp
   host/scene/scene_file.cpp
   host/scene/sections.cpp

@@ -3,10 +3,10 @@
 // push constant or a specialisation constant (shaders/variants/). Prints the median of the
 // repeats for each variant and sphere count, and its ratio to the storage buffer's; all
 // variants run in one process, one after the other, so the ratios compare like with like.
-#include "errors.h"
-#include "exit_code.h"
+#include "base/errors.h"
+#include "base/exit_code.h"
 #include "scene/random_scene.h"
-#include "timer.h"
+#include "base/timer.h"
 #include "vulkan/buffer.h"
 #include "vulkan/context.h"
 

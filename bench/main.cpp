@@ -1,7 +1,7 @@
 // raytrace-bench: renders scenes x peers x methods x samplings in this process and writes
 // DIR/results.csv for bench/plot.py. Where exceptions become exit codes.
-#include "errors.h"
-#include "exit_code.h"
+#include "base/errors.h"
+#include "base/exit_code.h"
 #include "fma_ceiling.h"
 #include "image/atomic_file.h"
 #include "image/temporary_files.h"

@@ -1,8 +1,8 @@
 #include "peers.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "peers/tutorial_peer.h"
-#include "timer.h"
+#include "base/timer.h"
 #ifdef RT_HAVE_EMBREE
 #include "peers/embree_peer.h"
 

@@ -3,7 +3,7 @@
 // allPeers().
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 
 #include <functional>
 #include <memory>

@@ -1,6 +1,6 @@
 #include "plan.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "peers.h"
 #include "scene/parse.h"
 #include "scene/random_scene.h"

@@ -3,8 +3,8 @@
 // can be compared with them as soon as it is measured.
 #pragma once
 
-#include "backend.h"
-#include "method.h"
+#include "render/backend.h"
+#include "render/method.h"
 #include "scene/scene.h"
 
 #include <filesystem>

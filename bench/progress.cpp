@@ -1,6 +1,6 @@
 #include "progress.h"
 
-#include "progress_bar.h"
+#include "render/progress_bar.h"
 
 #include <cstdio>
 #include <ostream>

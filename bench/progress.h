@@ -7,7 +7,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "progress_bar.h"
+#include "render/progress_bar.h"
 
 namespace rt::bench {
 
@@ -28,6 +28,6 @@ private:
     std::string label_;
 };
 
-using rt::minutesAndSeconds;  // host/progress_bar.h
+using rt::minutesAndSeconds;  // host/render/progress_bar.h
 
 }  // namespace rt::bench

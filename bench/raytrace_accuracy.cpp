@@ -2,12 +2,12 @@
 // reference (the `double` method on the CPU). Prints a table (bad-pixel fraction: any channel
 // off by more than one step; largest step; PSNR; render time), writes a difference picture per
 // scene, method and backend, and with --markdown the table docs/accuracy.md holds.
-#include "backend.h"
-#include "errors.h"
-#include "exit_code.h"
+#include "render/backend.h"
+#include "base/errors.h"
+#include "base/exit_code.h"
 #include "image/compare.h"
 #include "image/write_image.h"
-#include "method.h"
+#include "render/method.h"
 #include "scene/parse.h"
 
 #include <CLI/CLI.hpp>

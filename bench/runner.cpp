@@ -1,9 +1,9 @@
 #include "runner.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "scene/random_scene.h"
-#include "supersampling.h"
-#include "timer.h"
+#include "render/supersampling.h"
+#include "base/timer.h"
 
 #include <algorithm>
 #include <cmath>

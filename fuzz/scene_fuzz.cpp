@@ -7,7 +7,7 @@
 // or undefined behaviour anywhere on the way is a finding too.
 #include "cpu/pixel.h"
 #include "cpu/seed.h"
-#include "errors.h"
+#include "base/errors.h"
 #include "scene/parse.h"
 #include "scene/prepare.h"
 #include "scene/scene_text.h"

@@ -131,7 +131,7 @@ RT_STRUCT(GpuNode) {
     uint leaf;
 };
 
-// What the kernel counts in one submission (host/backend.h's RenderReport adds them up):
+// What the kernel counts in one submission (host/render/backend.h's RenderReport adds them up):
 // primary rays, one per sample position, in two words, which a submission of large tiles
 // (BackendOptions::maxTilePixels) can outgrow.
 RT_STRUCT(GpuCounters) {
@@ -168,7 +168,7 @@ RT_STRUCT64(GpuSampleSumF64) {
 // sample for each of its items: the pixels of a tile (the invocation at (i, j) draws pixel
 // tileOrigin + (i, j)) or, with RT_SAMPLE_LIST, pixel pixelList[j * tileWidth + i]. The sample
 // is cell (sampleX, sampleY) of the gridSize x gridSize grid over the pixel
-// (host/supersampling.h). One sample a dispatch, never a loop over samples inside one
+// (host/render/supersampling.h). One sample a dispatch, never a loop over samples inside one
 // invocation: lavapipe would end its loops (above).
 RT_STRUCT(PushConstants) {
     uint imageWidth;

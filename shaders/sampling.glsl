@@ -7,7 +7,7 @@
 
 // The centre of cell (i, j) of an n x n grid over the pixel's square. For n = 1 it is the
 // pixel's own (x, y); the cell centres of a grid are also centres of the grid three times
-// finer (cell (3i + 1, 3j + 1)), so adaptive sampling reuses them (host/supersampling.h).
+// finer (cell (3i + 1, 3j + 1)), so adaptive sampling reuses them (host/render/supersampling.h).
 vec2 samplePosition(uvec2 pixel, uint i, uint j, uint n) {
     precise vec2 offset = (vec2(float(2u * i + 1u), float(2u * j + 1u)) - float(n)) / float(2u * n);
     precise vec2 position = vec2(pixel) + offset;

@@ -1,6 +1,6 @@
 // host/scene/acceleration.cpp with the kernels' walks (shaders/traversal.glsl and its CPU twin):
 // with a BVH or without, every method gives the same bytes on both backends.
-#include "errors.h"
+#include "base/errors.h"
 #include "scene/acceleration.h"
 #include "scene/random_scene.h"
 #include "support.h"

@@ -1,6 +1,6 @@
 // host/image/atomic_file.cpp: a file appears whole or not at all.
 #include "image/atomic_file.h"
-#include "errors.h"
+#include "base/errors.h"
 #include "support.h"
 
 #include <gtest/gtest.h>

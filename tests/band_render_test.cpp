@@ -1,8 +1,8 @@
-// host/band_render.cpp: an image rendered band by band is the image rendered whole, byte for
+// host/render/band_render.cpp: an image rendered band by band is the image rendered whole, byte for
 // byte, on both backends, with band heights that do not divide the image.
-#include "band_render.h"
+#include "render/band_render.h"
 
-#include "method.h"
+#include "render/method.h"
 #include "scene/random_scene.h"
 #include "support.h"
 

@@ -1,4 +1,4 @@
-// host/cli/main.cpp with host/band_render.h: a TGA streamed band by band is the image rendered
+// host/cli/main.cpp with host/render/band_render.h: a TGA streamed band by band is the image rendered
 // whole, holds only a band in memory, and a long render shows a bar on a terminal only.
 #include "image/read_image.h"
 #include "support.h"

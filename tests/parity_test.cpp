@@ -1,7 +1,7 @@
 // The GPU kernel against its CPU twin (host/cpu/): the same bytes on lavapipe, for the default
 // scene and for random scenes of 1 ... 256 spheres at sizes that do not divide the workgroup,
 // at every sampling: fixed grids and adaptive, in one tile and in many.
-#include "method.h"
+#include "render/method.h"
 #include "scene/parse.h"
 #include "scene/random_scene.h"
 #include "support.h"

@@ -2,8 +2,8 @@
 // broken scene file keeps the last good scene.
 #include "preview/preview_state.h"
 
-#include "errors.h"
-#include "method.h"
+#include "base/errors.h"
+#include "render/method.h"
 #include "scene/random_scene.h"
 #include "scene/scene_text.h"
 #include "support.h"

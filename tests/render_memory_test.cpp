@@ -1,5 +1,5 @@
-// host/render_memory.cpp: the memory a render needs, and the refusal of one that needs more.
-#include "render_memory.h"
+// host/render/render_memory.cpp: the memory a render needs, and the refusal of one that needs more.
+#include "render/render_memory.h"
 
 #include "layout.h"
 

@@ -1,10 +1,10 @@
-// Supersampling (host/supersampling.h, host/cpu/sampling.h, shaders/sampling.glsl) against answers
+// Supersampling (host/render/supersampling.h, host/cpu/sampling.h, shaders/sampling.glsl) against answers
 // known without the program: the tutorial's single ray, the area of a disc inside a pixel, the
 // ray count of a scene without edges.
 #include "cpu/sampling.h"
 #include "cpu/pixel.h"
 #include "cpu/seed.h"
-#include "errors.h"
+#include "base/errors.h"
 #include "scene/parse.h"
 #include "scene/prepare.h"
 #include "support.h"

@@ -2,7 +2,7 @@
 // temporary folders, and running programs (raytrace itself) beside the test.
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 #include "image/image.h"
 #include "scene/scene.h"
 

@@ -2,7 +2,7 @@
 #include "image/read_image.h"
 #include "image/write_image.h"
 #include "image/tga.h"
-#include "errors.h"
+#include "base/errors.h"
 #include "support.h"
 
 #include <gtest/gtest.h>

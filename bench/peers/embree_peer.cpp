@@ -1,7 +1,7 @@
 #include "peers/embree_peer.h"
 
 #include "cpu/pixel.h"
-#include "errors.h"
+#include "base/errors.h"
 #include "scene/prepare.h"
 
 #include <embree3/rtcore.h>

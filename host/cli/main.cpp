@@ -1,21 +1,21 @@
 // raytrace: scene file in, image file out. The one place where exceptions become exit codes.
-#include "backend.h"
-#include "band_render.h"
+#include "render/backend.h"
+#include "render/band_render.h"
 #include "cli/stats.h"
-#include "errors.h"
-#include "exit_code.h"
+#include "base/errors.h"
+#include "base/exit_code.h"
 #include "image/atomic_file.h"
 #include "image/temporary_files.h"
 #include "image/tga.h"
 #include "image/write_image.h"
-#include "method.h"
+#include "render/method.h"
 #include "preview/preview.h"
-#include "progress_bar.h"
-#include "render_memory.h"
+#include "render/progress_bar.h"
+#include "render/render_memory.h"
 #include "scene/acceleration.h"
 #include "scene/parse.h"
-#include "supersampling.h"
-#include "timer.h"
+#include "render/supersampling.h"
+#include "base/timer.h"
 #include "vulkan/devices.h"
 
 #include <CLI/CLI.hpp>
@@ -51,7 +51,7 @@ struct Options {
 // A band of up to 16 Mi pixels (48 MiB of RGB): a 16384 x 16384 image goes out in 16 of them.
 constexpr std::uint64_t bandPixels = std::uint64_t(1) << 24;
 
-// The bar drawn on stderr while a long render runs (host/band_render.h decides when).
+// The bar drawn on stderr while a long render runs (host/render/band_render.h decides when).
 void drawProgress(double done, double seconds) {
     const double left = done > 0 ? seconds * (1 - done) / done : 0;
     std::cerr << clearLine << "raytrace " << progressBar(done) << "  " << minutesAndSeconds(seconds)

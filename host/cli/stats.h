@@ -1,7 +1,7 @@
 // What --stats prints and --stats-json writes: the device and the milliseconds of each phase.
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 
 #include <filesystem>
 #include <iosfwd>
@@ -16,7 +16,7 @@ struct RunStats {
     double scene = 0, setup = 0;
     RenderReport report;
     double write = 0, total = 0;
-    int bands = 1, bandRows = 0;      // host/band_render.h: how the image went out
+    int bands = 1, bandRows = 0;      // host/render/band_render.h: how the image went out
     std::uint64_t peakRssBytes = 0;   // the process's peak resident memory, at the end
 };
 

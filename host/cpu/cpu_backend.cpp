@@ -2,10 +2,10 @@
 
 #include "cpu/parallel_for.h"
 #include "cpu/trace_pixel.h"
-#include "method_report.h"
+#include "render/method_report.h"
 #include "scene/acceleration.h"
 #include "scene/prepare.h"
-#include "timer.h"
+#include "base/timer.h"
 
 #include <thread>
 #include <vector>
@@ -61,7 +61,7 @@ public:
     std::string driverName() const override { return "host/cpu (C++20, GLM)"; }
 
 private:
-    // The sampling of host/supersampling.h around one method's tracePixel(pixel, levels):
+    // The sampling of host/render/supersampling.h around one method's tracePixel(pixel, levels):
     // the first pass over every pixel, then adaptive sampling's refine pass.
     template <class TracePixel>
     void renderSampled(const Sampling& sampling, Image& image, std::vector<std::uint8_t>& flags,

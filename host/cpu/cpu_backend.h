@@ -1,7 +1,7 @@
 // The CPU backend: the kernels of host/cpu/ run over the image on every core.
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 
 namespace rt {
 

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "cpu/pixel.h"
-#include "supersampling.h"
+#include "render/supersampling.h"
 
 #include <algorithm>
 #include <glm/common.hpp>
@@ -65,7 +65,7 @@ struct SampleSum {
     Rgb8 average() const { return toRgb8(sum / Real(samples)); }
 };
 
-// A pixel's samples level by level (host/supersampling.h) through one method's
+// A pixel's samples level by level (host/render/supersampling.h) through one method's
 // trace(position, flags): the sums trace.comp's dispatches make of them.
 template <class Real, class Trace>
 SampleSum<Real> samplePixel(const Trace& trace, glm::uvec2 pixel, const SampleLevels& levels,

@@ -1,4 +1,4 @@
-// One pixel of each method on the CPU, all its samples (host/supersampling.h) summed as the
+// One pixel of each method on the CPU, all its samples (host/render/supersampling.h) summed as the
 // kernel sums them: what the CPU backend runs for every pixel, and what the GPU backend runs
 // for the pixels a device could not finish (RT_FLAG_LOOP_LIMIT) or auto's double pixels on
 // lavapipe.
@@ -8,7 +8,7 @@
 #include "cpu/reference.h"
 #include "cpu/sampling.h"
 #include "cpu/seed.h"
-#include "method_report.h"
+#include "render/method_report.h"
 
 #include <cstdint>
 

@@ -1,6 +1,6 @@
 #include "image/atomic_file.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "image/temporary_files.h"
 
 #include <cerrno>

@@ -1,6 +1,6 @@
 #include "image/compare.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <algorithm>
 #include <cmath>

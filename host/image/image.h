@@ -1,7 +1,7 @@
 // An 8-bit RGB image as the tutorial lays it out: row 0 is y = 0, the bottom of the picture.
 #pragma once
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <algorithm>
 #include <cstddef>

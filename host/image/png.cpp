@@ -1,6 +1,6 @@
 #include "image/png.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "image/atomic_file.h"
 
 #include <stb_image_write.h>

@@ -1,6 +1,6 @@
 #include "image/read_image.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "image/write_image.h"
 
 #include <stb_image.h>

@@ -1,6 +1,6 @@
 #include "image/temporary_files.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <array>
 #include <atomic>

@@ -1,6 +1,6 @@
 #include "image/tga.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "image/atomic_file.h"
 
 #include <string>

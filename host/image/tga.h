@@ -23,7 +23,7 @@ void appendTgaRow(const Rgb8* row, int width, std::vector<std::uint8_t>& out);
 void writeTga(const Image& image, AtomicFile& file);
 
 // Writes a TGA a band of rows at a time, from y = 0 up, as a banded render hands them on
-// (host/band_render.h): memory bounded by the band, not the image.
+// (host/render/band_render.h): memory bounded by the band, not the image.
 class TgaWriter {
 public:
     TgaWriter(AtomicFile& file, int width, int height);  // writes the header

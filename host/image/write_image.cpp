@@ -1,6 +1,6 @@
 #include "image/write_image.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "image/atomic_file.h"
 #include "image/png.h"
 #include "image/tga.h"

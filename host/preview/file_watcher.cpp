@@ -1,6 +1,6 @@
 #include "preview/file_watcher.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <array>
 #include <cerrno>

@@ -2,12 +2,12 @@
 
 #include "cpu/cpu_backend.h"
 #include "image/write_image.h"
-#include "method.h"
+#include "render/method.h"
 #include "preview/file_watcher.h"
 #include "preview/preview_state.h"
 #include "preview/save_name.h"
 #include "preview/window.h"
-#include "timer.h"
+#include "base/timer.h"
 #include "vulkan/gpu_backend.h"
 #include "vulkan/presenter.h"
 

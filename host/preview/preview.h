@@ -3,7 +3,7 @@
 // until an event comes.
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 
 #include <filesystem>
 #include <optional>

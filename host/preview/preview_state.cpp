@@ -1,7 +1,7 @@
 #include "preview/preview_state.h"
 
-#include "errors.h"
-#include "method.h"
+#include "base/errors.h"
+#include "render/method.h"
 #include "scene/parse.h"
 
 #include <algorithm>

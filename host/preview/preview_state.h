@@ -3,7 +3,7 @@
 // to render and what the title says.
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 #include "scene/scene.h"
 
 #include <filesystem>

@@ -1,7 +1,7 @@
 // The build without GLFW: --preview says what is missing.
 #include "preview/preview.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 namespace rt {
 

@@ -1,6 +1,6 @@
 #include "preview/window.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>

@@ -3,7 +3,7 @@
 // fix the file; harmless oddities (unknown keys, unused sections) become warnings.
 #pragma once
 
-#include "errors.h"
+#include "base/errors.h"
 #include "scene/scene.h"
 
 #include <filesystem>

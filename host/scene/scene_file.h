@@ -3,7 +3,7 @@
 // and binary data (read in chunks, so /dev/zero or /dev/urandom is refused at once).
 #pragma once
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <cstddef>
 #include <filesystem>

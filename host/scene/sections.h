@@ -5,7 +5,7 @@
 // section's body when the scene asks for them. Linear time throughout.
 #pragma once
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <cstdint>
 #include <functional>

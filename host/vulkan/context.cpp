@@ -1,6 +1,6 @@
 #include "vulkan/context.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <algorithm>
 #include <array>

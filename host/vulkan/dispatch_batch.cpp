@@ -1,7 +1,7 @@
 #include "vulkan/dispatch_batch.h"
 
-#include "errors.h"
-#include "timer.h"
+#include "base/errors.h"
+#include "base/timer.h"
 
 namespace rt::vulkan {
 

@@ -4,7 +4,7 @@
 // timestamps time each submission; the kernel's counters are read after it.
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 #include "layout.h"
 #include "vulkan/context.h"
 #include "vulkan/device_scene.h"

@@ -2,13 +2,13 @@
 
 #include "cpu/parallel_for.h"
 #include "cpu/trace_pixel.h"
-#include "errors.h"
+#include "base/errors.h"
 #include "layout.h"
-#include "method_report.h"
+#include "render/method_report.h"
 #include "scene/acceleration.h"
 #include "scene/prepare.h"
-#include "tiles.h"
-#include "timer.h"
+#include "render/tiles.h"
+#include "base/timer.h"
 #include "vulkan/device_scene.h"
 #include "vulkan/dispatch_batch.h"
 #include "vulkan/pipeline_cache.h"
@@ -298,7 +298,7 @@ private:
         }
     }
 
-    // Traces the listed pixels again, level by level as host/supersampling.h orders their
+    // Traces the listed pixels again, level by level as host/render/supersampling.h orders their
     // samples, in chunks of at most a tile's items. `tracedInDouble`: auto's second pass.
     template <class Real>
     void renderList(Kernel kernel, const SceneBuffersOf<Real>& buffers,

@@ -1,7 +1,7 @@
 // The GPU backend: the kernels of shaders/ on a Vulkan device.
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 #include "vulkan/context_options.h"
 
 #include <memory>

@@ -1,6 +1,6 @@
 #include "vulkan/presenter.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "preview/letterbox.h"
 #include "vulkan/gpu_backend.h"
 #include "vulkan/image_barrier.h"

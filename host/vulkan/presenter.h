@@ -4,7 +4,7 @@
 // window holds the render's bytes exactly. Only C handles here (see context_options.h).
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 #include "image/image.h"
 #include "vulkan/context_options.h"
 

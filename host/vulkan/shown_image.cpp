@@ -1,6 +1,6 @@
 #include "vulkan/shown_image.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "vulkan/image_barrier.h"
 
 #include <vector>

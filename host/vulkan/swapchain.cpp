@@ -1,6 +1,6 @@
 #include "vulkan/swapchain.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <algorithm>
 #include <iostream>

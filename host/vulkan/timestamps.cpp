@@ -1,6 +1,6 @@
 #include "vulkan/timestamps.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 namespace rt::vulkan {
 

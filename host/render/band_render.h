@@ -5,7 +5,7 @@
 // (traced, used for the band's decisions, and dropped).
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 
 #include <functional>
 

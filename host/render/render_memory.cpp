@@ -1,6 +1,6 @@
-#include "render_memory.h"
+#include "render/render_memory.h"
 
-#include "errors.h"
+#include "base/errors.h"
 #include "layout.h"
 
 #include <algorithm>

@@ -3,10 +3,10 @@
 #pragma once
 
 #include "image/image.h"
-#include "method.h"
+#include "render/method.h"
 #include "scene/prepare.h"
 #include "scene/scene.h"
-#include "supersampling.h"
+#include "render/supersampling.h"
 
 #include <cstdint>
 #include <map>
@@ -19,7 +19,7 @@ namespace rt {
 
 // Which rows of the image to render: y = first ... first + count - 1 (count 0: all of them).
 // The image a backend returns holds just those rows, its row 0 being y = first; each pixel is
-// the very pixel of the whole image (host/band_render.h streams an image so, band by band).
+// the very pixel of the whole image (host/render/band_render.h streams an image so, band by band).
 // Adaptive sampling decides from the rows it has: a band's first and last rows lack their
 // neighbours outside it, which renderInBands() gives it as a row of margin on each side.
 struct Rows {
@@ -42,7 +42,7 @@ struct RenderSettings {
 Rows resolveRows(const Rows& rows, int height);
 
 // The pixels the reference methods flag, counted the same way by both backends
-// (host/method_report.h): of `pixels`, those float was unsure of, those traced in double, those
+// (host/render/method_report.h): of `pixels`, those float was unsure of, those traced in double, those
 // whose reflections reached the bounce cap.
 struct PixelTally {
     std::uint64_t pixels = 0, uncertain = 0, traced64 = 0, capped = 0;
@@ -71,7 +71,7 @@ struct RenderReport {
 };
 
 // The notes, then the counts in words: what --stats prints. Kept apart until then so that the
-// bands of one image add up (host/band_render.h).
+// bands of one image add up (host/render/band_render.h).
 std::vector<std::string> renderNotes(const RenderReport& report);
 
 class Backend {

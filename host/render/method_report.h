@@ -3,7 +3,7 @@
 // reached the bounce cap. --stats prints them as notes.
 #pragma once
 
-#include "backend.h"
+#include "render/backend.h"
 #include "layout.h"
 
 #include <cstddef>

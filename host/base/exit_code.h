@@ -3,7 +3,7 @@
 // else 1, each printed on stderr as "program: message".
 #pragma once
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <iostream>
 #include <new>

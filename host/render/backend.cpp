@@ -1,9 +1,9 @@
-#include "backend.h"
+#include "render/backend.h"
 
 #include "cpu/cpu_backend.h"
 #include "vulkan/gpu_backend.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <string>
 

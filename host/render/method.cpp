@@ -1,6 +1,6 @@
-#include "method.h"
+#include "render/method.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <array>
 

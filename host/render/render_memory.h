@@ -5,7 +5,7 @@
 
 #include "image/write_image.h"
 #include "scene/scene.h"
-#include "supersampling.h"
+#include "render/supersampling.h"
 
 #include <cstdint>
 #include <string>
@@ -22,7 +22,7 @@ namespace rt {
 // every pixel refined). Not counted: the list of
 // pixels that method auto traces again in double (4 bytes for each pixel float leaves
 // uncertain: at most 4 bytes a pixel, in a scene made to defeat float).
-// bandRows: the rows of a band (host/band_render.h), 0 for the whole image in one. A TGA goes
+// bandRows: the rows of a band (host/render/band_render.h), 0 for the whole image in one. A TGA goes
 // out band by band, so only the band is held; a PNG is gathered whole for its encoder.
 std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sampling& sampling = {},
                                 int bandRows = 0);

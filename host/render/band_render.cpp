@@ -1,6 +1,6 @@
-#include "band_render.h"
+#include "render/band_render.h"
 
-#include "timer.h"
+#include "base/timer.h"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
-#include "supersampling.h"
+#include "render/supersampling.h"
 
-#include "errors.h"
+#include "base/errors.h"
 
 #include <charconv>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "method_report.h"
+#include "render/method_report.h"
 
 #include <cstdio>
 #include <string>
