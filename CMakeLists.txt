@@ -68,6 +68,7 @@ endfunction()
 rt_add_kernel(traceSeedSpv trace.comp RT_METHOD_SEED)
 rt_add_kernel(traceRobustSpv trace.comp RT_METHOD_REFERENCE)
 rt_add_kernel(traceDoubleSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64)
+rt_add_kernel(probeLoopLimitSpv probe_loop_limit.comp)
 
 # ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------
 add_library(raytracer STATIC
@@ -77,6 +78,8 @@ add_library(raytracer STATIC
   host/render/method_report.cpp
   host/render/supersampling.cpp
   host/render/render_memory.cpp
+  host/render/variant.cpp
+  host/render/prepared_scene.cpp
   host/scene/parse.cpp
   host/scene/scene_file.cpp
   host/scene/sections.cpp
@@ -94,6 +97,7 @@ add_library(raytracer STATIC
   host/image/write_image.cpp
   host/cpu/seed.cpp
   host/cpu/cpu_backend.cpp
+  host/cpu/trace_pixel.cpp
   host/cli/stats.cpp
   host/preview/file_watcher.cpp
   host/preview/keys.cpp
@@ -119,6 +123,9 @@ add_library(raytracer_vulkan OBJECT
   host/vulkan/trace_pipeline.cpp
   host/vulkan/pipeline_cache.cpp
   host/vulkan/shaders.cpp
+  host/vulkan/device_quirks.cpp
+  host/vulkan/fallback_policy.cpp
+  host/vulkan/gpu_render_job.cpp
   host/vulkan/gpu_backend.cpp
   $<$<BOOL:${RT_PREVIEW}>:host/vulkan/swapchain.cpp host/vulkan/shown_image.cpp host/vulkan/presenter.cpp>
   ${RT_KERNEL_HEADERS})

@@ -28,16 +28,19 @@ unsigned lavapipeThreads(const Backend& backend, const PeerOptions&) {
 // The tutorial's algorithm on one thread, counting its sphere tests.
 class TutorialBackend final : public Backend {
 public:
-    Image render(const Scene& scene, const RenderSettings&, RenderReport& report) override {
-        const Timer timer;
-        Image image = peers::renderTutorial(scene, &report.sphereTests);
-        report.renderMs = report.traceMs = timer.milliseconds();
-        report.primaryRays = std::uint64_t(scene.width) * std::uint64_t(scene.height);
-        return image;
-    }
     std::string name() const override { return "tutorial"; }
     std::string deviceName() const override { return "CPU, 1 thread"; }
     std::string driverName() const override { return "the tutorial's C++ (bench/peers/tutorial_peer.cpp)"; }
+
+protected:
+    // The whole image, whose rows the job asked for are kept.
+    void renderRows(RenderJob& job) override {
+        const Timer timer;
+        const Image image = peers::renderTutorial(job.scene(), &job.report.sphereTests);
+        job.report.traceMs += timer.milliseconds();
+        job.image.copyRows(image, job.rows.first, job.rows.count, 0);
+        job.report.primaryRays += std::uint64_t(image.width) * std::uint64_t(image.height);
+    }
 };
 
 #ifdef RT_HAVE_EMBREE
@@ -46,22 +49,22 @@ public:
 class EmbreeBackend final : public Backend {
 public:
     explicit EmbreeBackend(unsigned threads) : threads_(threads ? threads : cores()) {}
-    Image render(const Scene& scene, const RenderSettings&, RenderReport& report) override {
-        const Timer timer;
-        const peers::EmbreePeer peer(scene);
-        const Timer trace;
-        Image image = peer.render(threads_);
-        report.traceMs = trace.milliseconds();
-        report.renderMs = timer.milliseconds();
-        report.primaryRays = std::uint64_t(scene.width) * std::uint64_t(scene.height);
-        return image;
-    }
     std::string name() const override { return "embree"; }
     std::string deviceName() const override {
         return "CPU, " + std::to_string(threads_) + " thread" + (threads_ == 1 ? "" : "s");
     }
     std::string driverName() const override {
         return "Embree " RTC_VERSION_STRING;
+    }
+
+protected:
+    void renderRows(RenderJob& job) override {
+        const peers::EmbreePeer peer(job.scene());
+        const Timer trace;
+        const Image image = peer.render(threads_);
+        job.report.traceMs += trace.milliseconds();
+        job.image.copyRows(image, job.rows.first, job.rows.count, 0);
+        job.report.primaryRays += std::uint64_t(image.width) * std::uint64_t(image.height);
     }
 
 private:

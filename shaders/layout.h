@@ -38,6 +38,7 @@ using uint = std::uint32_t;
 #define RT_NO_PIXEL 0xFFFFFFFFu  // a pixel list entry that stands for nothing: x | y << 16
 #define RT_BINDING_COUNTERS 6
 #define RT_BINDING_SUMS 7
+#define RT_BINDING_PROBE_COUNTS 0  // shaders/probe_loop_limit.comp: its one buffer
 
 // Specialisation constants: the counts are constants of the compiled kernel, so its loops have
 // constant trip counts (and short ones unroll). A node count of 0 means no BVH: every sphere is

@@ -4,6 +4,7 @@
 #include "scene/acceleration.h"
 #include "scene/random_scene.h"
 #include "support.h"
+#include "vulkan/device_quirks.h"
 
 #include <gtest/gtest.h>
 
@@ -91,15 +92,16 @@ TEST(Acceleration, TheTreeKeepsEverySphereAndItsFileOrder) {
     EXPECT_GT(buffers.sceneExtent, 0.0f);
 }
 
-TEST(Acceleration, LavapipeRefusesALoopItWouldCutShort) {
-    if (!test::onLavapipe()) GTEST_SKIP() << "a limit of lavapipe's only";
+TEST(Acceleration, ADeviceWithALoopLimitRefusesALoopItWouldCutShort) {
+    if (!test::gpuHasLoopLimit()) GTEST_SKIP() << "this device has no loop limit to refuse a loop for";
     Scene scene = randomScene({.seed = 28, .spheres = 70000, .width = 8, .height = 8});
     RenderReport report;
     try {
         test::gpu().render(scene, {.method = Method::seed, .accel = Accel::none}, report);
         ADD_FAILURE() << "70000 spheres without a BVH were not refused";
     } catch (const InputError& error) {
-        EXPECT_NE(std::string(error.what()).find("65535"), std::string::npos) << error.what();
+        const std::string limit = std::to_string(*test::gpu().quirks()->loopLimit);
+        EXPECT_NE(std::string(error.what()).find("stops loops at " + limit), std::string::npos) << error.what();
     }
     // With a BVH no loop is that long: the same scene renders.
     EXPECT_NO_THROW(test::gpu().render(scene, {.method = Method::seed, .accel = Accel::bvh}, report));

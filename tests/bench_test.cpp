@@ -151,7 +151,7 @@ TEST_F(Bench, TheReferenceHasNoErrorAgainstItselfAndTheScalingCasesNone) {
     }
     EXPECT_GT(tutorials, 0);
     // GPU and CPU are byte-identical on lavapipe: the same errors, case by case.
-    if (!test::onLavapipe()) return;
+    if (!test::onHostCpu()) return;
     int compared = 0;
     for (const auto& gpu : rows) {
         if (gpu.at("peer") != "gpu" || gpu.at("group") != "accuracy") continue;

@@ -74,11 +74,11 @@ RenderSettings settingsFor(const SamplingCase& c) {
     return settings;
 }
 
-// The notes both backends make: not the GPU's own on its pipeline cache.
+// The notes both backends give: not the GPU's own on its pipeline cache and device quirks.
 std::vector<std::string> sharedNotes(const RenderReport& report) {
     std::vector<std::string> notes;
     for (const std::string& note : report.notes)
-        if (!note.starts_with("pipeline cache")) notes.push_back(note);
+        if (!note.starts_with("pipeline cache") && !note.starts_with("device:")) notes.push_back(note);
     return notes;
 }
 
@@ -93,7 +93,7 @@ TEST_P(SamplingParity, GpuEqualsCpuAndCountsTheSameRays) {
     test::expectParity(gpuImage, cpuImage, scene.source + " " + c.method + " spp " + c.spp);
     EXPECT_EQ(sharedNotes(gpuReport), sharedNotes(cpuReport));
     EXPECT_EQ(gpuReport.tally, cpuReport.tally);  // auto: the same pixels traced in double  // auto: the same pixels traced in double
-    if (test::onLavapipe()) {
+    if (test::onHostCpu()) {
         EXPECT_EQ(gpuReport.primaryRays, cpuReport.primaryRays);
         EXPECT_EQ(gpuReport.refinedPixels, cpuReport.refinedPixels);
     }

@@ -1,6 +1,7 @@
 #include "support.h"
 
 #include "image/compare.h"
+#include "vulkan/device_quirks.h"
 
 #include <gtest/gtest.h>
 
@@ -44,7 +45,9 @@ Backend& cpu() {
     return *backend;
 }
 
-bool onLavapipe() { return gpu().deviceName().starts_with("llvmpipe"); }
+bool onHostCpu() { return gpu().quirks()->hostCpu; }
+
+bool gpuHasLoopLimit() { return gpu().quirks()->loopLimit.has_value(); }
 
 Image render(Backend& backend, const Scene& scene, Method method) {
     RenderReport report;
@@ -53,7 +56,7 @@ Image render(Backend& backend, const Scene& scene, Method method) {
 
 void expectParity(const Image& gpuImage, const Image& cpuImage, const std::string& what) {
     const ImageError d = compareImages(gpuImage, cpuImage);
-    if (onLavapipe()) {
+    if (onHostCpu()) {
         EXPECT_EQ(d.differentPixels, 0u) << what << ": " << d.differentPixels
                                          << " pixels differ, by up to " << d.maxStep << " steps";
         return;

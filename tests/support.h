@@ -20,7 +20,11 @@ namespace rt::test {
 // print anything throws, so every test that renders on the GPU checks validation too.
 Backend& gpu();
 Backend& cpu();
-bool onLavapipe();
+// The GPU backend runs on this machine's own CPU (lavapipe): GPU and CPU images are then the same
+// bytes (host/vulkan/device_quirks.h).
+bool onHostCpu();
+// The GPU device ends loops early (a loop limit, probed when it opened).
+bool gpuHasLoopLimit();
 
 Image render(Backend& backend, const Scene& scene, Method method = Method::seed);
 

@@ -4,6 +4,7 @@
 
 #include "image/image.h"
 #include "render/method.h"
+#include "render/prepared_scene.h"
 #include "scene/prepare.h"
 #include "scene/scene.h"
 #include "render/supersampling.h"
@@ -68,20 +69,56 @@ struct RenderReport {
     Method method = Method::seed;    // and its counts, which renderNotes() words
     PixelTally tally;
     std::map<std::string, std::uint64_t> pixelsOnCpu;  // why: pixels the GPU left to its CPU twin
+
+    // Adds another render's phases, rays and counts (the bands of one image); each distinct
+    // note once.
+    RenderReport& operator+=(const RenderReport& other);
 };
 
 // The notes, then the counts in words: what --stats prints. Kept apart until then so that the
 // bands of one image add up (host/render/band_render.h).
 std::vector<std::string> renderNotes(const RenderReport& report);
 
+// One render in progress, made by Backend::render() and handed to the backend's own job: the
+// prepared scene, the settings, the rows, the image and each pixel's final flags (both hold just
+// the rows being rendered), and the report.
+struct RenderJob {
+    const PreparedScene& prepared;
+    const RenderSettings& settings;
+    Rows rows;
+    Image image;
+    std::vector<std::uint8_t> flags;
+    RenderReport& report;
+
+    const Scene& scene() const { return prepared.scene; }
+    // Where pixel `at` of the whole image lies in image.pixels and flags.
+    std::size_t indexOf(glm::uvec2 at) const {
+        return std::size_t(at.y - unsigned(rows.first)) * std::size_t(image.width) + at.x;
+    }
+};
+
+namespace vulkan {
+struct DeviceQuirks;
+}
+
 class Backend {
 public:
     virtual ~Backend() = default;
-    virtual Image render(const Scene& scene, const RenderSettings& settings,
-                         RenderReport& report) = 0;
+    // Prepares the scene for settings.method and settings.accel, then renders settings.rows.
+    Image render(const Scene& scene, const RenderSettings& settings, RenderReport& report);
+    // A scene prepared once, for an image in bands: settings.method and accel must be its own.
+    Image render(const PreparedScene& prepared, const RenderSettings& settings, RenderReport& report);
+
     virtual std::string name() const = 0;        // "gpu" or "cpu"
     virtual std::string deviceName() const = 0;  // what runs the kernel
     virtual std::string driverName() const = 0;
+    // What was measured of the device when it opened; null for the CPU backend.
+    virtual const vulkan::DeviceQuirks* quirks() const { return nullptr; }
+
+protected:
+    // Fills job.image and job.flags (already sized to job.rows) and adds the backend's phases,
+    // rays and notes to job.report. render() around it times, resolves rows and tallies.
+    virtual void renderRows(RenderJob& job) = 0;
 };
 
 enum class BackendKind { gpu, cpu };

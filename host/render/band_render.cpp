@@ -15,25 +15,6 @@ Image cropRows(const Image& rendered, int from, int first, int count) {
     return band;
 }
 
-void addReport(RenderReport& total, const RenderReport& band) {
-    total.pipelineMs += band.pipelineMs;
-    total.renderMs += band.renderMs;
-    total.readbackMs += band.readbackMs;
-    total.traceMs += band.traceMs;
-    total.primaryRays += band.primaryRays;
-    total.refinedPixels += band.refinedPixels;
-    total.sphereTests += band.sphereTests;
-    total.method = band.method;
-    total.tally.pixels += band.tally.pixels;
-    total.tally.uncertain += band.tally.uncertain;
-    total.tally.traced64 += band.tally.traced64;
-    total.tally.capped += band.tally.capped;
-    for (const auto& [why, pixels] : band.pixelsOnCpu) total.pixelsOnCpu[why] += pixels;
-    for (const std::string& note : band.notes)
-        if (std::find(total.notes.begin(), total.notes.end(), note) == total.notes.end())
-            total.notes.push_back(note);
-}
-
 }  // namespace
 
 int rowsHolding(std::uint64_t pixels, int width) {
@@ -50,6 +31,8 @@ void renderInBands(Backend& backend, const Scene& scene, const RenderSettings& s
     const int sixteenth = std::max(1, (height + 15) / 16);
     int rows = options.progress ? std::min(maxRows, sixteenth) : maxRows;
     const int margin = settings.sampling.adaptive ? 1 : 0;
+    // The scene's buffers and BVH once, not once a band.
+    const PreparedScene prepared(scene, settings.method, settings.accel);
     const Timer timer;
     bool showing = false;
     for (int first = 0; first < height;) {
@@ -60,8 +43,8 @@ void renderInBands(Backend& backend, const Scene& scene, const RenderSettings& s
         band.rows = {.first = from, .count = to - from, .marginBelow = first - from,
                      .marginAbove = to - first - count};
         RenderReport bandReport;
-        const Image rendered = backend.render(scene, band, bandReport);
-        addReport(report, bandReport);
+        const Image rendered = backend.render(prepared, band, bandReport);
+        report += bandReport;
         if (from == first && rendered.height == count)
             take(rendered, first);
         else

@@ -10,12 +10,16 @@ namespace {
 
 constexpr std::array methods{
     MethodInfo{Method::seed, "seed",
-               "the tutorial as written: float, t > 0.1, 10 bounces, rays from z = -1000"},
+               "the tutorial as written: float, t > 0.1, 10 bounces, rays from z = -1000",
+               {Variant::seed}},
     MethodInfo{Method::robust, "robust",
-               "the reference semantics in float: no clipping, no epsilon, bounces until settled"},
-    MethodInfo{Method::float64, "double", "the reference semantics in double: the reference"},
+               "the reference semantics in float: no clipping, no epsilon, bounces until settled",
+               {Variant::robust}},
+    MethodInfo{Method::float64, "double", "the reference semantics in double: the reference",
+               {Variant::float64}},
     MethodInfo{Method::automatic, "auto",
-               "robust float, and double for the pixels where float may be off by a step"},
+               "robust float, and double for the pixels where float may be off by a step",
+               {Variant::robust, Variant::float64}},
 };
 
 }  // namespace

@@ -14,6 +14,11 @@ std::string share(std::uint64_t part, std::uint64_t whole) {
     return text;
 }
 
+// "float" or "double": what a variant computes in, as --stats words it.
+std::string arithmeticOf(Variant v) {
+    return visitVariant(v, [](auto row) { return needsFloat64<decltype(row)> ? "double" : "float"; });
+}
+
 }  // namespace
 
 void tallyPixels(Method method, const std::vector<std::uint8_t>& flags, int width, const Rows& rows,
@@ -34,11 +39,14 @@ void tallyPixels(Method method, const std::vector<std::uint8_t>& flags, int widt
 
 std::vector<std::string> countNotes(Method method, const PixelTally& t) {
     std::vector<std::string> notes;
-    if (method == Method::robust && t.uncertain)
-        notes.push_back("robust: float may be off by more than a step at " + share(t.uncertain, t.pixels) +
-                        "; --method auto traces them in double");
-    if (method == Method::automatic)
-        notes.push_back("auto: float for " + share(t.pixels - t.traced64, t.pixels) + ", double for " +
+    const MethodInfo& info = methodInfo(method);
+    if (!info.plan.whereUncertain && t.uncertain)
+        notes.push_back(std::string(info.name) + ": float may be off by more than a step at " +
+                        share(t.uncertain, t.pixels) + "; --method auto traces them in double");
+    if (info.plan.whereUncertain)
+        notes.push_back(std::string(info.name) + ": " + arithmeticOf(info.plan.trace) +
+                        " for " + share(t.pixels - t.traced64, t.pixels) + ", " +
+                        arithmeticOf(*info.plan.whereUncertain) + " for " +
                         share(t.traced64, t.pixels) + " where float could be off by more than a step");
     if (t.capped)
         notes.push_back("reflections still mattered after " + std::to_string(RT_MAX_BOUNCES) +

@@ -17,16 +17,9 @@ namespace {
 constexpr double floatRoundoff = 0x1p-24;
 constexpr double doubleRoundoff = 0x1p-53;
 
-struct Extent {
-    Box bounds;
-    double size = 0;       // the diagonal of bounds
-    double magnitude = 0;  // the largest |x| + |y| + |z| in it
-};
-
-// Everything a ray can start at, pass through or end at: the spheres, the lights, the
-// rectangle primary rays start from (at z = startZ).
+// The extent of everything in the scene; primary rays start at z = startZ.
 template <class Real>
-Extent extentOf(const SceneBuffersOf<Real>& buffers, double startZ) {
+SceneExtent extentOf(const SceneBuffersOf<Real>& buffers, double startZ) {
     Box b{glm::dvec3(-0.5, -0.5, startZ), glm::dvec3(buffers.width - 0.5, buffers.height - 0.5, startZ)};
     for (const auto& s : buffers.spheres) {
         b.lo = glm::min(b.lo, glm::dvec3(s.center) - double(s.radius));
@@ -37,29 +30,16 @@ Extent extentOf(const SceneBuffersOf<Real>& buffers, double startZ) {
         b.hi = glm::max(b.hi, glm::dvec3(l.position));
     }
     const glm::dvec3 corner = glm::max(glm::abs(b.lo), glm::abs(b.hi));
-    return {b, glm::length(b.hi - b.lo), corner.x + corner.y + corner.z};
+    return {b.lo, b.hi, glm::length(b.hi - b.lo), corner.x + corner.y + corner.z};
 }
 
-// How far beyond the exact sphere a hit test in this arithmetic can find a hit, or how much
-// before its box a root can lie; plus the float slab test's own rounding.
-double growth(AccelFor kind, double radius, const Extent& e) {
-    const double slack = 16 * floatRoundoff * (e.magnitude + e.size);
-    switch (kind) {
-    case AccelFor::seed:
-        // The naive discriminant B*B - |f|^2 + r^2 is off by up to ~16 u D^2 (D: the largest
-        // distance in the scene): a ray 8 u D^2 / r beyond the sphere may still hit it, and a
-        // root moves by up to sqrt(16 u) D where the discriminant is near 0.
-        return 8 * floatRoundoff * e.size * e.size / radius +
-               4 * std::sqrt(floatRoundoff) * e.size + slack;
-    case AccelFor::robust:
-    case AccelFor::float64: {
-        // The kernel's own grazing margin for a ray that has no error yet (its error's growth
-        // is added per ray, shaders/reference.glsl's rayMargin).
-        const double u = kind == AccelFor::robust ? floatRoundoff : doubleRoundoff;
-        return RT_ERROR_MARGIN * u * (6 * e.magnitude + 3 * radius) + slack;
-    }
-    }
-    return slack;
+// The float slab test's own rounding, which every variant's boxes allow for.
+double slabSlack(const SceneExtent& e) { return 16 * floatRoundoff * (e.magnitude + e.size); }
+
+// The reference kernels' own grazing margin for a ray that has no error yet (its error's
+// growth is added per ray, shaders/reference.glsl's rayMargin), in units of roundoff u.
+double referenceGrowth(double u, double radius, const SceneExtent& e) {
+    return RT_ERROR_MARGIN * u * (6 * e.magnitude + 3 * radius) + slabSlack(e);
 }
 
 float down(double v) {
@@ -83,16 +63,37 @@ bool usesBvh(std::size_t sphereCount, Accel accel) {
     return false;
 }
 
+// How far beyond the exact sphere a hit test in each variant's arithmetic can find a hit, or
+// how much before its box a root can lie; plus the float slab test's own rounding.
+double VariantRow<Variant::seed>::boxGrowth(double radius, const SceneExtent& e) {
+    // The naive discriminant B*B - |f|^2 + r^2 is off by up to ~16 u D^2 (D: the largest
+    // distance in the scene): a ray 8 u D^2 / r beyond the sphere may still hit it, and a
+    // root moves by up to sqrt(16 u) D where the discriminant is near 0.
+    return 8 * floatRoundoff * e.size * e.size / radius + 4 * std::sqrt(floatRoundoff) * e.size +
+           slabSlack(e);
+}
+
+double VariantRow<Variant::robust>::boxGrowth(double radius, const SceneExtent& e) {
+    return referenceGrowth(floatRoundoff, radius, e);
+}
+
+double VariantRow<Variant::float64>::boxGrowth(double radius, const SceneExtent& e) {
+    return referenceGrowth(doubleRoundoff, radius, e);
+}
+
 template <class Real>
-void accelerate(SceneBuffersOf<Real>& buffers, AccelFor kind, Accel accel) {
-    const Extent extent = extentOf(buffers, kind == AccelFor::seed ? -1000.0 : 0.0);
+void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
+    // Seed's primary rays start at the tutorial's z; the reference frame puts them at 0.
+    const double startZ = variant == Variant::seed ? -1000.0 : 0.0;
+    const SceneExtent extent = extentOf(buffers, startZ);
+    const auto growth = visitVariant(variant, [](auto row) { return &decltype(row)::boxGrowth; });
     buffers.sceneExtent = up(extent.size);
     buffers.nodes.clear();
     if (!usesBvh(buffers.spheres.size(), accel)) return;
 
     std::vector<Box> boxes;
     for (const auto& s : buffers.spheres) {
-        const double reach = double(s.radius) + growth(kind, double(s.radius), extent);
+        const double reach = double(s.radius) + growth(double(s.radius), extent);
         boxes.push_back({glm::dvec3(s.center) - reach, glm::dvec3(s.center) + reach});
     }
     const Bvh bvh = buildBvh(boxes);
@@ -122,7 +123,7 @@ std::string describeAcceleration(const SceneBuffersOf<Real>& buffers, Accel aske
 
 template std::string describeAcceleration<float>(const SceneBuffersOf<float>&, Accel);
 template std::string describeAcceleration<double>(const SceneBuffersOf<double>&, Accel);
-template void accelerate<float>(SceneBuffersOf<float>&, AccelFor, Accel);
-template void accelerate<double>(SceneBuffersOf<double>&, AccelFor, Accel);
+template void accelerate<float>(SceneBuffersOf<float>&, Variant, Accel);
+template void accelerate<double>(SceneBuffersOf<double>&, Variant, Accel);
 
 }  // namespace rt

@@ -5,6 +5,7 @@
 // bytes with and without it.
 #pragma once
 
+#include "render/variant.h"
 #include "scene/prepare.h"
 
 #include <cstddef>
@@ -12,7 +13,13 @@
 
 namespace rt {
 
-enum class AccelFor { seed, robust, float64 };  // whose arithmetic the boxes must allow for
+// Everything a ray can start at, pass through or end at: the spheres, the lights, the
+// rectangle primary rays start from. A variant's boxGrowth() reads it.
+struct SceneExtent {
+    glm::dvec3 lo{0.0}, hi{0.0};
+    double size = 0;       // the diagonal of the bounds
+    double magnitude = 0;  // the largest |x| + |y| + |z| in them
+};
 
 // Below this many spheres testing them all is faster than walking a tree on lavapipe
 // (measured by raytrace-bench --accel none|bvh, docs/performance.md).
@@ -20,9 +27,10 @@ inline constexpr std::size_t bvhCrossover = 8;
 
 bool usesBvh(std::size_t sphereCount, Accel accel);
 
-// Sets buffers.sceneExtent and, when usesBvh(), buffers.nodes (reordering buffers.spheres).
+// Sets buffers.sceneExtent and, when usesBvh(), buffers.nodes (reordering buffers.spheres),
+// each sphere's box grown by `variant`'s boxGrowth().
 template <class Real>
-void accelerate(SceneBuffersOf<Real>& buffers, AccelFor kind, Accel accel);
+void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel);
 
 // For --stats, which and why: "accel: bvh of 977 nodes over 512 spheres (auto: 8 spheres or
 // more)", "accel: none, every ray tests all 3 spheres (auto: a BVH pays from 8 spheres on)".

@@ -23,7 +23,7 @@ SceneBuffers prepareSeed(const Scene& scene, Accel accel) {
     for (const Light& l : scene.lights)
         buffers.lights.push_back(
             {.position = glm::vec3(l.position), .intensity = glm::vec3(l.intensity)});
-    accelerate(buffers, AccelFor::seed, accel);
+    accelerate(buffers, Variant::seed, accel);
     return buffers;
 }
 
@@ -92,11 +92,21 @@ SceneBuffersOf<Real> prepareReference(const Scene& scene, Accel accel) {
     for (const Light& l : scene.lights)
         buffers.lights.push_back({.position = rebase<Vec>(l.position, buffers.startPlane),
                                   .intensity = Vec(l.intensity)});
-    accelerate(buffers, std::is_same_v<Real, float> ? AccelFor::robust : AccelFor::float64, accel);
+    accelerate(buffers, std::is_same_v<Real, float> ? Variant::robust : Variant::float64, accel);
     return buffers;
 }
 
 template SceneBuffersOf<float> prepareReference<float>(const Scene&, Accel);
 template SceneBuffersOf<double> prepareReference<double>(const Scene&, Accel);
+
+SceneBuffers VariantRow<Variant::seed>::prepare(const Scene& scene, Accel accel) {
+    return prepareSeed(scene, accel);
+}
+SceneBuffers VariantRow<Variant::robust>::prepare(const Scene& scene, Accel accel) {
+    return prepareReference<float>(scene, accel);
+}
+SceneBuffers64 VariantRow<Variant::float64>::prepare(const Scene& scene, Accel accel) {
+    return prepareReference<double>(scene, accel);
+}
 
 }  // namespace rt

@@ -33,10 +33,10 @@ vk::raii::DescriptorSet DeviceScene::allocateSet(const Context& context,
 }
 
 void DeviceScene::bind(const Context& context) {
-    const std::array texels{std::pair{RT_BINDING_SPHERES, &spheres},
-                            std::pair{RT_BINDING_MATERIALS, &materials},
-                            std::pair{RT_BINDING_LIGHTS, &lights},
-                            std::pair{RT_BINDING_NODES, &nodes}};
+    const std::array texels{std::pair{RT_BINDING_SPHERES, &this->texels.spheres},
+                            std::pair{RT_BINDING_MATERIALS, &this->texels.materials},
+                            std::pair{RT_BINDING_LIGHTS, &this->texels.lights},
+                            std::pair{RT_BINDING_NODES, &this->texels.nodes}};
     const std::array storage{std::pair{RT_BINDING_PIXELS, &pixels},
                              std::pair{RT_BINDING_PIXEL_LIST, &pixelList},
                              std::pair{RT_BINDING_COUNTERS, &counters},

@@ -30,16 +30,33 @@ struct TexelBuffer {
     vk::raii::BufferView view;
 };
 
+// A prepared scene's buffers of one variant on the device, as texel buffers: made once an
+// image, however many bands and passes trace it.
+struct SceneTexels {
+    template <class Real>
+    SceneTexels(const Context& context, const SceneBuffersOf<Real>& scene)
+        : spheres(context, scene.spheres, sceneFormat<Real>),
+          materials(context, scene.materials, sceneFormat<Real>),
+          lights(context, scene.lights, sceneFormat<Real>),
+          nodes(context, scene.nodes, vk::Format::eR32G32B32A32Sfloat) {}
+
+    TexelBuffer spheres, materials, lights, nodes;
+
+private:
+    template <class Real>
+    static constexpr vk::Format sceneFormat = std::is_same_v<Real, float>
+                                                  ? vk::Format::eR32G32B32A32Sfloat
+                                                  : vk::Format::eR32G32B32A32Uint;
+};
+
+// What one pass's dispatches read and write besides the scene, and the set that binds it all.
 struct DeviceScene {
     // `items`: the most one dispatch draws, pixels of a tile or entries of a pixel list;
     // `sums`: whether its items take more than one sample; `list`: whether it reads a list.
     template <class Real>
-    DeviceScene(const Context& context, const TracePipeline& pipeline,
-                const SceneBuffersOf<Real>& scene, std::size_t items, bool sums, bool list)
-        : spheres(context, scene.spheres, sceneFormat<Real>),
-          materials(context, scene.materials, sceneFormat<Real>),
-          lights(context, scene.lights, sceneFormat<Real>),
-          nodes(context, scene.nodes, vk::Format::eR32G32B32A32Sfloat),
+    DeviceScene(const Context& context, const TracePipeline& pipeline, const SceneTexels& texels,
+                const SceneBuffersOf<Real>&, std::size_t items, bool sums, bool list)
+        : texels(texels),
           pixels(context, vk::DeviceSize(items) * 4, MemoryUse::readback),
           pixelList(context, vk::DeviceSize(list ? items : 1) * 4, MemoryUse::upload),
           counters(context, sizeof(gpu::GpuCounters), MemoryUse::readback),
@@ -50,16 +67,12 @@ struct DeviceScene {
         bind(context);
     }
 
-    TexelBuffer spheres, materials, lights, nodes;
+    const SceneTexels& texels;
     Buffer pixels, pixelList, counters, sums;
     vk::raii::DescriptorPool pool;
     vk::raii::DescriptorSet set;
 
 private:
-    template <class Real>
-    static constexpr vk::Format sceneFormat = std::is_same_v<Real, float>
-                                                  ? vk::Format::eR32G32B32A32Sfloat
-                                                  : vk::Format::eR32G32B32A32Uint;
     template <class Real>
     using SampleSum = std::conditional_t<std::is_same_v<Real, double>, gpu::GpuSampleSumF64,
                                          gpu::GpuSampleSum>;

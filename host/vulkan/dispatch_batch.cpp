@@ -29,16 +29,21 @@ DispatchBatch::DispatchBatch(const Context& context, std::size_t maxItems)
 
 void DispatchBatch::add(const TracePipeline& pipeline, DeviceScene& scene,
                         const gpu::PushConstants& push, RenderReport& report) {
-    if (!recording_) {
+    if (boundScene_ && boundScene_ != &scene) submit(report);
+    if (!boundScene_) {
         const gpu::GpuCounters zero{};
         scene.counters.upload(std::span(&zero, 1));
         commandPool_.reset();  // its one command buffer with it (best practices: not one by one)
         commandBuffer_.begin({.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
+        timestamps_.begin(commandBuffer_);
+        boundScene_ = &scene;
+    }
+    if (boundPipeline_ != &pipeline) {
+        // Every trace pipeline has the same set layout (host/vulkan/trace_pipeline.h).
         commandBuffer_.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline.pipeline);
         commandBuffer_.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline.layout, 0,
                                           *scene.set, {});
-        timestamps_.begin(commandBuffer_);
-        recording_ = true;
+        boundPipeline_ = &pipeline;
     }
     // Each sample adds to the sums the one before wrote (in this submission or an earlier one).
     const vk::MemoryBarrier sumsReady{
@@ -51,11 +56,12 @@ void DispatchBatch::add(const TracePipeline& pipeline, DeviceScene& scene,
     commandBuffer_.dispatch((push.tileWidth + RT_WORKGROUP_SIZE_X - 1) / RT_WORKGROUP_SIZE_X,
                             (push.tileHeight + RT_WORKGROUP_SIZE_Y - 1) / RT_WORKGROUP_SIZE_Y, 1);
     items_ += std::size_t(push.tileWidth) * push.tileHeight;
-    if (items_ >= maxItems_) submit(scene, report);
+    if (items_ >= maxItems_) submit(report);
 }
 
-void DispatchBatch::submit(DeviceScene& scene, RenderReport& report) {
-    if (!recording_) return;
+void DispatchBatch::submit(RenderReport& report) {
+    if (!boundScene_) return;
+    DeviceScene& scene = *boundScene_;
     timestamps_.end(commandBuffer_);
     // The one synchronisation the host needs: the kernel's writes, visible to it.
     const vk::MemoryBarrier toHost{.srcAccessMask = vk::AccessFlagBits::eShaderWrite,
@@ -63,7 +69,8 @@ void DispatchBatch::submit(DeviceScene& scene, RenderReport& report) {
     commandBuffer_.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader,
                                    vk::PipelineStageFlagBits::eHost, {}, toHost, {}, {});
     commandBuffer_.end();
-    recording_ = false;
+    boundScene_ = nullptr;
+    boundPipeline_ = nullptr;
     items_ = 0;
     const Timer wallTimer;
     context_.queue.submit(

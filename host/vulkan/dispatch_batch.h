@@ -21,10 +21,12 @@ public:
 
     bool hasTimestamps() const { return timestamps_.available(); }
     // Records a dispatch of push.tileWidth x push.tileHeight invocations; submits when full.
+    // A dispatch with another pipeline binds it; one for another scene first submits what the
+    // batch holds, whose counters are that scene's.
     void add(const TracePipeline& pipeline, DeviceScene& scene, const gpu::PushConstants& push,
              RenderReport& report);
     // Submits what is recorded and waits: afterwards the host may read what it wrote.
-    void submit(DeviceScene& scene, RenderReport& report);
+    void submit(RenderReport& report);
 
 private:
     const Context& context_;
@@ -34,7 +36,9 @@ private:
     vk::raii::Fence fence_;
     Timestamps timestamps_;
     std::size_t items_ = 0;  // recorded since the last submission
-    bool recording_ = false;
+    // While recording: what the command buffer has bound, and whose counters it adds to.
+    const TracePipeline* boundPipeline_ = nullptr;
+    DeviceScene* boundScene_ = nullptr;
 };
 
 }  // namespace rt::vulkan

@@ -1,4 +1,6 @@
-#include "vulkan/shaders.h"
+// The SPIR-V of host/render/variant.h's rows, compiled from shaders/trace.comp by
+// glslangValidator at build time (rt_add_kernel in CMakeLists.txt).
+#include "render/variant.h"
 
 #include <cstdint>
 
@@ -6,19 +8,10 @@
 #include "traceRobustSpv.spv.h"
 #include "traceSeedSpv.spv.h"
 
-namespace rt::vulkan {
+namespace rt {
 
-std::span<const std::uint32_t> kernelSpirv(Kernel kernel) {
-    switch (kernel) {
-    case Kernel::seed: return traceSeedSpv;
-    case Kernel::robust: return traceRobustSpv;
-    case Kernel::float64: return traceDoubleSpv;
-    }
-    return {};
-}
+std::span<const std::uint32_t> VariantRow<Variant::seed>::kernel() { return traceSeedSpv; }
+std::span<const std::uint32_t> VariantRow<Variant::robust>::kernel() { return traceRobustSpv; }
+std::span<const std::uint32_t> VariantRow<Variant::float64>::kernel() { return traceDoubleSpv; }
 
-bool kernelNeedsFloat64(Kernel kernel) {
-    return kernel == Kernel::float64;
-}
-
-}  // namespace rt::vulkan
+}  // namespace rt

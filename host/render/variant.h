@@ -1,0 +1,84 @@
+// The tracer's variants, one row each: the arithmetic a kernel and its CPU twin share. A
+// method (host/render/method.h) is a plan over these rows. Each row carries its real type, how
+// the scene is prepared for it, how far its rounding can move a hit (the BVH grows its boxes by
+// that), its kernel's SPIR-V and its CPU pixel function. Adding a variant adds an enumerator, a
+// specialisation below, its case in visitVariant() and its definitions in variant.cpp.
+#pragma once
+
+#include "cpu/pixel_result.h"
+#include "render/supersampling.h"
+#include "scene/prepare.h"
+
+#include <glm/vec2.hpp>
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+namespace rt {
+
+enum class Variant {
+    seed,    // the tutorial's float arithmetic, as written
+    robust,  // the reference semantics in float, flagging uncertain pixels
+    float64  // the reference semantics in double
+};
+inline constexpr std::size_t variantCount = 3;
+
+struct SceneExtent;  // host/scene/acceleration.h
+
+template <Variant V>
+struct VariantRow;
+
+template <>
+struct VariantRow<Variant::seed> {
+    using Real = float;
+    static constexpr Variant variant = Variant::seed;
+    static constexpr std::string_view name = "seed";
+    static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
+    static double boxGrowth(double radius, const SceneExtent& extent);
+    static std::span<const std::uint32_t> kernel();
+    static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
+                                  const SampleLevels& levels, float threshold);
+};
+
+template <>
+struct VariantRow<Variant::robust> {
+    using Real = float;
+    static constexpr Variant variant = Variant::robust;
+    static constexpr std::string_view name = "robust";
+    static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
+    static double boxGrowth(double radius, const SceneExtent& extent);
+    static std::span<const std::uint32_t> kernel();
+    static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
+                                  const SampleLevels& levels, float threshold);
+};
+
+template <>
+struct VariantRow<Variant::float64> {
+    using Real = double;
+    static constexpr Variant variant = Variant::float64;
+    static constexpr std::string_view name = "double";
+    static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
+    static double boxGrowth(double radius, const SceneExtent& extent);
+    static std::span<const std::uint32_t> kernel();
+    static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
+                                  const SampleLevels& levels, float threshold);
+};
+
+// Calls f(VariantRow<v>{}): the one switch from a variant chosen at run time to its row.
+template <class F>
+decltype(auto) visitVariant(Variant v, F&& f) {
+    switch (v) {
+    case Variant::seed: return f(VariantRow<Variant::seed>{});
+    case Variant::robust: return f(VariantRow<Variant::robust>{});
+    case Variant::float64: break;
+    }
+    return f(VariantRow<Variant::float64>{});
+}
+
+template <class Row>
+inline constexpr bool needsFloat64 = std::is_same_v<typename Row::Real, double>;
+
+std::string_view variantName(Variant v);
+
+}  // namespace rt

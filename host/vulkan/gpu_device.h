@@ -1,0 +1,64 @@
+// What the GPU backend keeps for as long as its device is open: the context, the quirks probed
+// when it opened, the dispatch batch, the pipeline cache and pipelines, and the scene's texel
+// buffers of the image being rendered (kept across its bands). Each render is a job of its own
+// (host/vulkan/gpu_render_job.h) that borrows these.
+#pragma once
+
+#include "render/backend.h"
+#include "render/prepared_scene.h"
+#include "vulkan/context.h"
+#include "vulkan/device_quirks.h"
+#include "vulkan/device_scene.h"
+#include "vulkan/dispatch_batch.h"
+#include "vulkan/pipeline_cache.h"
+#include "vulkan/trace_pipeline.h"
+
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+
+namespace rt::vulkan {
+
+class GpuDevice {
+public:
+    GpuDevice(std::shared_ptr<Context> context, int maxTilePixels);
+
+    std::shared_ptr<Context> sharedContext;  // first: it outlives everything made from it
+    Context& context;
+    DeviceQuirks quirks;
+    int maxTilePixels;
+    DispatchBatch batch;
+    PipelineCache pipelineCache;
+
+    // The pipeline of a variant's kernel for a scene's counts, compiled on first use (its time
+    // goes to report.pipelineMs).
+    template <class Row>
+    const TracePipeline& pipelineFor(SceneCounts counts, RenderReport& report) {
+        return pipelineFor(Row::variant, Row::kernel(), counts, report);
+    }
+
+    // A variant's buffers of `prepared` on the device: uploaded once for each prepared scene.
+    template <class Row>
+    const SceneTexels& texelsFor(const PreparedScene& prepared) {
+        if (texelsOf_ != prepared.id) {
+            for (auto& texels : texels_) texels.reset();
+            texelsOf_ = prepared.id;
+        }
+        auto& slot = texels_[std::size_t(Row::variant)];
+        if (!slot) slot.emplace(context, prepared.buffers<Row::variant>());
+        return *slot;
+    }
+
+    bool firstRender = true;  // the pipeline cache's note goes to the first render's report
+
+private:
+    const TracePipeline& pipelineFor(Variant variant, std::span<const std::uint32_t> kernel,
+                                     SceneCounts counts, RenderReport& report);
+
+    std::map<std::pair<Variant, SceneCounts>, TracePipeline> pipelines_;
+    std::uint64_t texelsOf_ = 0;  // the PreparedScene::id the texel buffers hold
+    std::array<std::optional<SceneTexels>, variantCount> texels_;
+};
+
+}  // namespace rt::vulkan

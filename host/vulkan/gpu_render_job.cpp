@@ -1,0 +1,301 @@
+#include "vulkan/gpu_render_job.h"
+
+#include "base/errors.h"
+#include "base/timer.h"
+#include "cpu/parallel_for.h"
+#include "layout.h"
+#include "render/method_report.h"
+#include "render/plan_pixel.h"
+#include "render/tiles.h"
+#include "vulkan/fallback_policy.h"
+
+#include <algorithm>
+#include <thread>
+
+namespace rt::vulkan {
+
+namespace {
+
+using cpu::PixelResult;
+
+constexpr int maxTileWidth = 4096;
+// A dispatch that keeps running sums (48 bytes an item, 96 in double) draws at most 1 Mi
+// items: 96 MiB, inside lavapipe's 128 MiB storage buffer range.
+constexpr int maxSumItems = 1 << 20;
+
+constexpr std::string_view noTimestamps = "the device has no timestamps: trace time is wall-clock";
+
+template <class Real>
+SceneCounts countsOf(const SceneBuffersOf<Real>& buffers) {
+    return {std::uint32_t(buffers.spheres.size()), std::uint32_t(buffers.lights.size()),
+            std::uint32_t(buffers.nodes.size())};
+}
+
+Rgb8 rgbOf(std::uint32_t pixel) {
+    return {std::uint8_t(pixel), std::uint8_t(pixel >> 8), std::uint8_t(pixel >> 16)};
+}
+
+std::uint8_t flagsOf(std::uint32_t pixel) { return std::uint8_t(pixel >> 24); }
+
+std::uint32_t packPosition(unsigned x, unsigned y) { return x | (y << 16); }
+
+glm::uvec2 unpackPosition(std::uint32_t position) { return {position & 0xFFFFu, position >> 16}; }
+
+std::size_t samplesIn(const SampleLevels& levels) {
+    std::size_t samples = 0;
+    for (const auto& level : levels) samples += level.size();
+    return samples;
+}
+
+// Pixels a pass leaves for another: those float flagged as uncertain, and those the kernel
+// could not finish within the device's loop limit (shaders/loop_budget.glsl).
+struct Leftovers {
+    std::vector<std::uint32_t> uncertain, unfinished;
+};
+
+class GpuRenderJob {
+public:
+    GpuRenderJob(GpuDevice& device, RenderJob& job)
+        : device_(device), context_(device.context), job_(job), report_(job.report),
+          sampling_(job.settings.sampling) {}
+
+    void run() {
+        if (!device_.batch.hasTimestamps()) report_.notes.emplace_back(noTimestamps);
+        if (std::exchange(device_.firstRender, false)) report_.notes.push_back(device_.pipelineCache.note());
+        const MethodPlan& plan = planOf(job_.prepared.method);
+        visitVariant(plan.trace, [&](auto row) { renderPasses(row); });
+    }
+
+private:
+    // The plan's trace variant: the first pass over every pixel, then adaptive sampling's
+    // refine pass over the pixels whose neighbours differ; after each, the pixels it left.
+    template <class Row>
+    void renderPasses(Row) {
+        if (needsFloat64<Row> && !device_.quirks.float64)
+            throw InputError("--method double needs shaderFloat64, which " + context_.info.name +
+                             " does not have (--method auto or --backend cpu work without it)");
+        Leftovers left;
+        renderTiles<Row>(firstPass(sampling_), left);
+        finish(left, firstPass(sampling_));
+        if (!sampling_.adaptive) return;
+        left = {};
+        renderList<Row>(refineList(), adaptiveLevels(), left, false);
+        finish(left, adaptiveLevels());
+    }
+
+    // The pixels a pass left: those the plan traces again, then those the device could not
+    // finish, which the CPU traces as the whole plan would.
+    void finish(const Leftovers& left, const SampleLevels& levels) {
+        const MethodPlan& plan = planOf(job_.prepared.method);
+        if (plan.whereUncertain)
+            visitVariant(*plan.whereUncertain, [&](auto row) { retrace(row, left.uncertain, levels); });
+        withPlanPixel(job_.prepared, sampling_.threshold, [&](const auto& planPixel) {
+            finishOnCpu(left.unfinished, levels, planPixel, loopLimitReason(context_.info.name));
+        });
+    }
+
+    // The plan's second variant for the pixels its first flagged.
+    template <class Row>
+    void retrace(Row, const std::vector<std::uint32_t>& pixels, const SampleLevels& levels) {
+        const auto onCpu = [pixel = variantPixel<Row>(job_.prepared, sampling_.threshold)](
+                               glm::uvec2 at, const SampleLevels& l) { return retraced(pixel(at, l)); };
+        const Retrace where = retraceWhere(device_.quirks, needsFloat64<Row>, context_.info.name);
+        if (!where.onDevice) {
+            finishOnCpu(pixels, levels, onCpu, where.why);
+            return;
+        }
+        Leftovers again;
+        renderList<Row>(pixels, levels, again, true);
+        finishOnCpu(again.unfinished, levels, onCpu, loopLimitReason(context_.info.name));
+    }
+
+    // Refuses what this device cannot run whole.
+    template <class Real>
+    void checkFits(const SceneBuffersOf<Real>& buffers) const {
+        const Scene& scene = job_.scene();
+        const std::uint64_t texelsPerSphere = sizeof(typename GpuTypes<Real>::Sphere) / 16;
+        const std::uint64_t texels =
+            std::max(buffers.spheres.size() * texelsPerSphere, buffers.nodes.size() * 2);
+        if (texels > device_.quirks.maxTexelBufferElements)
+            throw InputError(scene.source + ": " + std::to_string(buffers.spheres.size()) +
+                             " spheres need " + std::to_string(texels) + " texels; " +
+                             context_.info.name + " reads at most " +
+                             std::to_string(device_.quirks.maxTexelBufferElements) +
+                             " from a buffer (--backend cpu has no such limit)");
+        // A loop over the spheres (no BVH), the lights or the nodes of one walk must stay below
+        // the device's loop limit even with the whole budget.
+        const std::size_t longest = std::max({buffers.nodes.empty() ? buffers.spheres.size() : 0,
+                                              buffers.lights.size(), buffers.nodes.size()});
+        if (device_.quirks.loopLimit && longest > *device_.quirks.loopLimit)
+            throw InputError(scene.source + ": a loop of " + std::to_string(longest) +
+                             " iterations would be cut short on " + context_.info.name +
+                             ", which stops loops at " + std::to_string(*device_.quirks.loopLimit) +
+                             " (--backend cpu has no such limit)");
+    }
+
+    template <class Row>
+    gpu::PushConstants pushConstants(const Tile& tile, const SampleCell& cell,
+                                     std::uint32_t sampleFlags) const {
+        const auto& buffers = job_.prepared.buffers<Row::variant>();
+        return {
+            .imageWidth = std::uint32_t(buffers.width),
+            .imageHeight = std::uint32_t(buffers.height),
+            .tileOriginX = std::uint32_t(tile.x),
+            .tileOriginY = std::uint32_t(tile.y),
+            .tileWidth = std::uint32_t(tile.width),
+            .tileHeight = std::uint32_t(tile.height),
+            .sceneExtent = buffers.sceneExtent,
+            .loopBudget = device_.quirks.loopBudget(),
+            .remainingBound = buffers.remainingBound,
+            .maxBounces = buffers.maxBounces,
+            .sampleX = cell.i,
+            .sampleY = cell.j,
+            .gridSize = cell.n,
+            .sampleFlags = sampleFlags,
+            .threshold = sampling_.threshold,
+        };
+    }
+
+    // The most items one dispatch draws: fewer where each keeps a running sum.
+    int maxItems(bool sums) const {
+        return sums ? std::min(device_.maxTilePixels, maxSumItems) : device_.maxTilePixels;
+    }
+
+    // Sorts one traced pixel: into the image and its flags, or into the leftovers.
+    // `tracedAgain`: the plan's second variant, whose pixels are uncertain by definition.
+    void take(std::uint32_t pixel, glm::uvec2 at, Leftovers& left, bool tracedAgain) {
+        std::uint8_t f = flagsOf(pixel);
+        if (f & RT_FLAG_LOOP_LIMIT) {
+            left.unfinished.push_back(packPosition(at.x, at.y));
+            return;
+        }
+        job_.image.pixels[job_.indexOf(at)] = rgbOf(pixel);
+        if (tracedAgain)
+            f |= RT_FLAG_UNCERTAIN | flagTracedInDouble;
+        else if (f & RT_FLAG_UNCERTAIN)
+            left.uncertain.push_back(packPosition(at.x, at.y));
+        job_.flags[job_.indexOf(at)] = f;
+    }
+
+    // Adaptive sampling's choice, made on the host from the whole one-ray image, so that a
+    // tile's edge pixels see their neighbours in the next tile.
+    std::vector<std::uint32_t> refineList() {
+        const Timer timer;
+        std::vector<std::uint32_t> list;
+        for (const glm::uvec2 p : pixelsToRefine(job_.image, sampling_.threshold))
+            list.push_back(packPosition(p.x, p.y + unsigned(job_.rows.first)));
+        report_.refinedPixels += list.size();
+        report_.traceMs += timer.milliseconds();  // the host's share of the work
+        return list;
+    }
+
+    // Traces the whole image tile by tile, one dispatch a sample of the (one) level.
+    template <class Row>
+    void renderTiles(const SampleLevels& levels, Leftovers& left) {
+        const auto& buffers = job_.prepared.buffers<Row::variant>();
+        checkFits(buffers);
+        const TracePipeline& pipeline = device_.pipelineFor<Row>(countsOf(buffers), report_);
+        const std::vector<SampleCell>& cells = levels.front();
+        const Image& image = job_.image;
+        const int items = maxItems(cells.size() > 1);
+        const int tileWidth = std::min({image.width, maxTileWidth, items});
+        const int tileHeight = std::min(image.height, items / tileWidth);
+        DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
+                                std::size_t(tileWidth) * std::size_t(tileHeight), cells.size() > 1, false);
+        for (Tile tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
+            tile.y += job_.rows.first;  // the kernel draws pixels of the whole image
+            for (std::size_t k = 0; k < cells.size(); ++k) {
+                const std::uint32_t sampleFlags = (k == 0 ? RT_SAMPLE_FIRST : 0u) |
+                                                  (k + 1 == cells.size() ? RT_SAMPLE_LAST : 0u);
+                device_.batch.add(pipeline, deviceScene, pushConstants<Row>(tile, cells[k], sampleFlags), report_);
+            }
+            device_.batch.submit(report_);
+            const Timer readTimer;
+            const auto* pixels = static_cast<const std::uint32_t*>(deviceScene.pixels.read());
+            for (int y = 0; y < tile.height; ++y)
+                for (int x = 0; x < tile.width; ++x)
+                    take(pixels[std::size_t(y) * std::size_t(tile.width) + std::size_t(x)],
+                         glm::uvec2(tile.x + x, tile.y + y), left, false);
+            report_.readbackMs += readTimer.milliseconds();
+        }
+    }
+
+    // Traces the listed pixels again, level by level as host/render/supersampling.h orders
+    // their samples, in chunks of at most a tile's items. `tracedAgain`: the plan's second pass.
+    template <class Row>
+    void renderList(const std::vector<std::uint32_t>& list, const SampleLevels& levels,
+                    Leftovers& left, bool tracedAgain) {
+        if (list.empty()) return;
+        const auto& buffers = job_.prepared.buffers<Row::variant>();
+        checkFits(buffers);
+        const TracePipeline& pipeline = device_.pipelineFor<Row>(countsOf(buffers), report_);
+        const bool sums = samplesIn(levels) > 1;
+        const std::size_t chunk = std::min<std::size_t>(list.size(), std::size_t(maxItems(sums)));
+        const int width = int(std::min<std::size_t>(chunk, maxTileWidth));
+        const int height = int((chunk + std::size_t(width) - 1) / std::size_t(width));
+        const Tile rows{0, 0, width, height};
+        DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
+                                std::size_t(width) * std::size_t(height), sums, true);
+        std::vector<std::uint32_t> entries(std::size_t(width) * std::size_t(height));
+        for (std::size_t start = 0; start < list.size(); start += entries.size()) {
+            const std::size_t count = std::min(entries.size(), list.size() - start);
+            std::fill(std::copy_n(list.begin() + std::ptrdiff_t(start), count, entries.begin()),
+                      entries.end(), RT_NO_PIXEL);
+            deviceScene.pixelList.upload(std::span<const std::uint32_t>(entries));
+            for (std::size_t level = 0; level < levels.size(); ++level)
+                for (std::size_t k = 0; k < levels[level].size(); ++k) {
+                    // One level: its last sample writes the pixel. Several: the last only where
+                    // the samples so far disagree, then a pass writes every pixel's average.
+                    const bool first = level == 0 && k == 0;
+                    const bool last = levels.size() == 1 && k + 1 == levels[level].size();
+                    const bool unsettled = levels.size() > 1 && level + 1 == levels.size();
+                    const std::uint32_t sampleFlags = RT_SAMPLE_LIST | (first ? RT_SAMPLE_FIRST : 0u) |
+                                                      (last ? RT_SAMPLE_LAST : 0u) |
+                                                      (unsettled ? RT_SAMPLE_UNSETTLED : 0u);
+                    device_.batch.add(pipeline, deviceScene,
+                                      pushConstants<Row>(rows, levels[level][k], sampleFlags), report_);
+                }
+            if (levels.size() > 1)
+                device_.batch.add(pipeline, deviceScene,
+                                  pushConstants<Row>(rows, {}, RT_SAMPLE_LIST | RT_SAMPLE_RESOLVE), report_);
+            device_.batch.submit(report_);
+            const Timer readTimer;
+            const auto* pixels = static_cast<const std::uint32_t*>(deviceScene.pixels.read());
+            for (std::size_t i = 0; i < count; ++i)
+                take(pixels[i], unpackPosition(entries[i]), left, tracedAgain);
+            report_.readbackMs += readTimer.milliseconds();
+        }
+    }
+
+    // Pixels traced whole on the CPU with the same samples: the same bytes without the
+    // device's loop limit, or the plan's second pass where the policy keeps it off the device.
+    // Their rays count too, beside what the device spent on them before it gave up.
+    template <class CpuPixel>
+    void finishOnCpu(const std::vector<std::uint32_t>& positions, const SampleLevels& levels,
+                     const CpuPixel& cpuPixel, const std::string& why) {
+        if (positions.empty()) return;
+        report_.pixelsOnCpu[why] += positions.size();
+        const Timer timer;
+        const unsigned threads = positions.size() > 1024 ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
+        report_.primaryRays += cpu::parallelFor(positions.size(), threads, [&](std::size_t i) {
+            const glm::uvec2 at = unpackPosition(positions[i]);
+            const PixelResult r = cpuPixel(at, levels);
+            job_.image.pixels[job_.indexOf(at)] = r.rgb;
+            job_.flags[job_.indexOf(at)] = r.flags;
+            return std::uint64_t(r.rays);
+        });
+        report_.traceMs += timer.milliseconds();
+    }
+
+    GpuDevice& device_;
+    Context& context_;
+    RenderJob& job_;
+    RenderReport& report_;
+    const Sampling& sampling_;
+};
+
+}  // namespace
+
+void renderOnGpu(GpuDevice& device, RenderJob& job) { GpuRenderJob(device, job).run(); }
+
+}  // namespace rt::vulkan
