@@ -93,7 +93,7 @@ std::uint32_t DeviceQuirks::loopBudget() const {
 }
 
 std::string DeviceQuirks::describe() const {
-    if (!loopLimit) return "device: no loop limit (probed)";
+    if (!loopLimit) return {};
     return "device: loops end after " + std::to_string(*loopLimit) +
            " iterations a subgroup (probed): each invocation gets a budget of " +
            std::to_string(loopBudget());

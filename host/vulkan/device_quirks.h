@@ -27,7 +27,8 @@ struct DeviceQuirks {
     // limit, less a margin for the loops it still enters after running out (one check each, at
     // most 16 loop sites); unlimited where the device has no limit.
     std::uint32_t loopBudget() const;
-    // For --stats: "loop limit: 65535 iterations a subgroup (probed)" or "no loop limit (probed)".
+    // For --stats, where there is a quirk to tell: "device: loops end after 65534 iterations a
+    // subgroup (probed): ...", else nothing.
     std::string describe() const;
 };
 

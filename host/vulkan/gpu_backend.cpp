@@ -28,7 +28,8 @@ public:
 
 protected:
     void renderRows(RenderJob& job) override {
-        job.report.notes.push_back(device_.quirks.describe());
+        if (std::string quirks = device_.quirks.describe(); !quirks.empty())
+            job.report.notes.push_back(std::move(quirks));
         renderOnGpu(device_, job);
         device_.context.checkValidation();
     }

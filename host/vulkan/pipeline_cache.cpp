@@ -17,8 +17,16 @@ std::optional<std::filesystem::path> cacheFile(const Context& context) {
     const auto directory = PipelineCache::directory();
     if (!directory) return std::nullopt;
     const vk::PhysicalDeviceProperties p = context.physicalDevice.getProperties();
+    // The driver's cache UUID, not its version number: two Mesa releases' lavapipes both
+    // report version 1, and each would find the other's file and warn.
+    std::string uuid;
+    for (const std::uint8_t byte : p.pipelineCacheUUID) {
+        constexpr char hex[] = "0123456789abcdef";
+        uuid += hex[byte >> 4];
+        uuid += hex[byte & 15];
+    }
     return *directory / ("pipelines-" + std::to_string(p.vendorID) + "-" +
-                         std::to_string(p.deviceID) + "-" + std::to_string(p.driverVersion) + ".bin");
+                         std::to_string(p.deviceID) + "-" + uuid + ".bin");
 }
 
 std::vector<char> readFile(const std::filesystem::path& path) {
