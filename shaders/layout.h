@@ -53,6 +53,8 @@ using uint = std::uint32_t;
 #define RT_SAMPLE_LIST 4u       // items are the pixel list's pixels, not the tile's
 #define RT_SAMPLE_UNSETTLED 8u  // only items whose samples so far differ beyond the threshold
 #define RT_SAMPLE_RESOLVE 16u   // trace nothing: write every item's average so far
+#define RT_SAMPLE_GRID 32u      // every cell of the gridSize x gridSize grid, in one invocation
+                                // (devices without a loop limit): writes the average
 
 // Flags a kernel may leave in the alpha byte of a pixel (opaque pixels have none).
 #define RT_FLAG_UNCERTAIN 1u  // float may be wrong here by more than a step: trace in double
@@ -192,7 +194,11 @@ RT_STRUCT(PushConstants) {
     uint gridSize;
     uint sampleFlags;  // RT_SAMPLE_...
     float threshold;   // RT_SAMPLE_UNSETTLED: in 8-bit steps
-    uint pad0;
+    // Workgroup w of a dispatch draws the tile's workgroup w * workgroupStride mod (their
+    // number): 1 keeps them in order. lavapipe hands each thread one contiguous block of
+    // workgroups, so a stride that scatters them gives every thread a share of the costly
+    // parts of the image (host/vulkan/workgroup_order.h).
+    uint workgroupStride;
     uint pad1;
     uint pad2;
 };
@@ -218,7 +224,8 @@ static_assert(sizeof(GpuSampleSumF64) == 96 && offsetof(GpuSampleSumF64, samples
 static_assert(sizeof(PushConstants) == 80 && offsetof(PushConstants, sceneExtent) == 24 &&
               offsetof(PushConstants, remainingBound) == 32 &&
               offsetof(PushConstants, maxBounces) == 44 && offsetof(PushConstants, sampleX) == 48 &&
-              offsetof(PushConstants, sampleFlags) == 60 && offsetof(PushConstants, threshold) == 64);
+              offsetof(PushConstants, sampleFlags) == 60 && offsetof(PushConstants, threshold) == 64 &&
+              offsetof(PushConstants, workgroupStride) == 68);
 }  // namespace rt::gpu
 #endif
 

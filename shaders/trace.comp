@@ -56,17 +56,16 @@ bool samplesAgree(SAMPLE_SUM_T s) {
 }
 
 // One atomic a subgroup, not one a ray; a carry out of the low word goes to the high one.
-void countSample() {
-    const uint rays = subgroupAdd(1u);
+void countSamples(uint samples) {
+    const uint rays = subgroupAdd(samples);
     if (!subgroupElect()) return;
     const uint before = atomicAdd(counters.primaryRaysLow, rays);
     if (before + rays < before) atomicAdd(counters.primaryRaysHigh, 1u);
 }
 
-// Adds in the order the host dispatches the samples: the order of the CPU's loop.
-void addSample(uint item, VEC3 colour, uint flags) {
-    SAMPLE_SUM_T s = sums[item];
-    if (hasFlag(RT_SAMPLE_FIRST)) {
+// Adds one sample to a running sum, in the order of the CPU's loop (host/cpu/sampling.h).
+void addTo(inout SAMPLE_SUM_T s, VEC3 colour, uint flags, bool first) {
+    if (first) {
         s.sum = colour;
         s.samples = 1u;
         s.flags = flags;
@@ -79,6 +78,12 @@ void addSample(uint item, VEC3 colour, uint flags) {
         s.low = min(s.low, sampleSteps(colour));
         s.high = max(s.high, sampleSteps(colour));
     }
+}
+
+// Adds in the order the host dispatches the samples: the order of the CPU's loop.
+void addSample(uint item, VEC3 colour, uint flags) {
+    SAMPLE_SUM_T s = sums[item];
+    addTo(s, colour, flags, hasFlag(RT_SAMPLE_FIRST));
     sums[item] = s;
 }
 
@@ -87,8 +92,31 @@ uint averagePixel(SAMPLE_SUM_T s) {
     return packPixel(average, s.flags);
 }
 
+// The tile position this invocation draws: its workgroup moved to workgroup
+// w * push.workgroupStride mod n (a permutation: the host picks a stride coprime with n).
+uvec2 tilePosition() {
+    const uint groupsX = gl_NumWorkGroups.x;
+    const uint groups = groupsX * gl_NumWorkGroups.y;
+    const uint w = (gl_WorkGroupID.y * groupsX + gl_WorkGroupID.x) * push.workgroupStride % groups;
+    return uvec2(w % groupsX, w / groupsX) * gl_WorkGroupSize.xy + gl_LocalInvocationID.xy;
+}
+
+// RT_SAMPLE_GRID: every cell of the pixel's grid in this one invocation, in the host's order
+// (row by row), summed as one dispatch a sample sums them; for devices without a loop limit.
+uint traceGrid(uvec2 pixel) {
+    const uint n = push.gridSize;
+    SAMPLE_SUM_T s;
+    for (uint k = 0u; spend() && k < n * n; ++k) {
+        uint flags;
+        const VEC3 colour = traceSample(samplePosition(pixel, k % n, k / n, n), flags);
+        addTo(s, colour, flags, k == 0u);
+    }
+    if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;
+    return averagePixel(s);
+}
+
 void main() {
-    const uvec2 id = gl_GlobalInvocationID.xy;
+    const uvec2 id = tilePosition();
     if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
     const uint item = id.y * push.tileWidth + id.x;
     uvec2 pixel = uvec2(push.tileOriginX, push.tileOriginY) + id;
@@ -104,9 +132,14 @@ void main() {
     }
     if (hasFlag(RT_SAMPLE_UNSETTLED) && samplesAgree(sums[item])) return;
     loopBudget = push.loopBudget;
+    if (hasFlag(RT_SAMPLE_GRID)) {
+        pixels[item] = traceGrid(pixel);
+        countSamples(push.gridSize * push.gridSize);
+        return;
+    }
     uint flags;
     const VEC3 colour = traceSample(samplePosition(pixel, push.sampleX, push.sampleY, push.gridSize), flags);
-    countSample();
+    countSamples(1u);
     if (hasFlag(RT_SAMPLE_FIRST) && hasFlag(RT_SAMPLE_LAST)) {
         pixels[item] = packPixel(colour, flags);  // one sample: no sum to keep
         return;

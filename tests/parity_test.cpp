@@ -153,5 +153,28 @@ TEST(SamplingParity, SmallTilesAndListChunksGiveTheSameImage) {
     }
 }
 
+// Every sample of a pixel in one invocation (RT_SAMPLE_GRID, the default where a device has no
+// loop limit), forced on here so that it runs on this lavapipe too, whose loop budget it spends
+// like any other loop: the very image and ray count of one dispatch a sample, and of the CPU,
+// for every method, also in tiles smaller than the image.
+TEST(SamplingParity, SamplesInOneInvocationGiveTheSameImage) {
+    const std::unique_ptr<Backend> inOne = makeBackend(
+        {.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 4000, .samplesInOneInvocation = true});
+    const std::unique_ptr<Backend> perDispatch = makeBackend(
+        {.kind = BackendKind::gpu, .validation = true, .samplesInOneInvocation = false});
+    const Scene scene = randomScene({.seed = 11, .spheres = 16, .width = 97, .height = 61});
+    for (const char* method : {"seed", "robust", "double", "auto"})
+        for (const char* spp : {"4", "16"}) {
+            const RenderSettings settings{.method = methodFromName(method), .sampling = samplingFromName(spp)};
+            RenderReport inOneReport, perDispatchReport, cpuReport;
+            const Image image = inOne->render(scene, settings, inOneReport);
+            const std::string what = std::string(method) + ", spp " + spp;
+            EXPECT_EQ(image, perDispatch->render(scene, settings, perDispatchReport)) << what;
+            test::expectParity(image, test::cpu().render(scene, settings, cpuReport), what);
+            EXPECT_EQ(inOneReport.primaryRays, perDispatchReport.primaryRays) << what;
+            EXPECT_EQ(inOneReport.tally, cpuReport.tally) << what;
+        }
+}
+
 }  // namespace
 }  // namespace rt

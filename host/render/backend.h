@@ -130,6 +130,10 @@ struct BackendOptions {
     bool thoroughValidation = false;    // GPU: also sync, GPU-assisted, best practices (implies validation)
     unsigned threads = 0;               // CPU: 0 means every core
     int maxTilePixels = 0;              // GPU: pixels a dispatch draws at most; 0: 4 Mi
+    // GPU: trace every sample of a pixel in one invocation (RT_SAMPLE_GRID), not one dispatch
+    // a sample; by default where the device has no loop limit. Forced on, the loop budget still
+    // holds on a device with a limit (the tests take that path so on lavapipe 22.3).
+    std::optional<bool> samplesInOneInvocation;
 };
 
 // Creating a GPU backend is the "setup" phase: instance, device, queue.

@@ -16,8 +16,9 @@ constexpr int defaultMaxTilePixels = 1 << 22;
 
 class GpuBackend final : public Backend {
 public:
-    GpuBackend(std::shared_ptr<Context> context, int maxTilePixels)
-        : device_(std::move(context), maxTilePixels > 0 ? maxTilePixels : defaultMaxTilePixels) {
+    GpuBackend(std::shared_ptr<Context> context, int maxTilePixels, std::optional<bool> sampleLoop)
+        : device_(std::move(context), maxTilePixels > 0 ? maxTilePixels : defaultMaxTilePixels,
+                  sampleLoop) {
         device_.context.checkValidation();
     }
 
@@ -42,11 +43,13 @@ private:
 
 namespace vulkan {
 
-GpuDevice::GpuDevice(std::shared_ptr<Context> shared, int maxTilePixels_)
+GpuDevice::GpuDevice(std::shared_ptr<Context> shared, int maxTilePixels_,
+                     std::optional<bool> samplesInOneInvocation_)
     : sharedContext(std::move(shared)),
       context(*sharedContext),
       quirks(probeQuirks(context)),
       maxTilePixels(maxTilePixels_),
+      samplesInOneInvocation(samplesInOneInvocation_.value_or(!quirks.loopLimit)),
       batch(context, std::size_t(maxTilePixels)),
       pipelineCache(context) {}
 
@@ -72,11 +75,12 @@ vulkan::ValidationLevel validationLevel(const BackendOptions& options) {
 std::unique_ptr<Backend> makeGpuBackend(const BackendOptions& options) {
     return makeGpuBackend(std::make_shared<Context>(ContextOptions{
                               .device = options.device, .validation = validationLevel(options)}),
-                          options.maxTilePixels);
+                          options.maxTilePixels, options.samplesInOneInvocation);
 }
 
-std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<Context> context, int maxTilePixels) {
-    return std::make_unique<GpuBackend>(std::move(context), maxTilePixels);
+std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<Context> context, int maxTilePixels,
+                                        std::optional<bool> samplesInOneInvocation) {
+    return std::make_unique<GpuBackend>(std::move(context), maxTilePixels, samplesInOneInvocation);
 }
 
 }  // namespace rt

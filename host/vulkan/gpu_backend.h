@@ -21,6 +21,7 @@ vulkan::ValidationLevel validationLevel(const BackendOptions& options);
 // On a context it shares: the preview traces and presents on one device. maxTilePixels as
 // BackendOptions has it.
 std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<vulkan::Context> context,
-                                        int maxTilePixels = 0);
+                                        int maxTilePixels = 0,
+                                        std::optional<bool> samplesInOneInvocation = {});
 
 }  // namespace rt

@@ -22,12 +22,14 @@ namespace rt::vulkan {
 
 class GpuDevice {
 public:
-    GpuDevice(std::shared_ptr<Context> context, int maxTilePixels);
+    GpuDevice(std::shared_ptr<Context> context, int maxTilePixels,
+              std::optional<bool> samplesInOneInvocation);
 
     std::shared_ptr<Context> sharedContext;  // first: it outlives everything made from it
     Context& context;
     DeviceQuirks quirks;
     int maxTilePixels;
+    bool samplesInOneInvocation;  // RT_SAMPLE_GRID for a tile's samples (host/render/backend.h)
     DispatchBatch batch;
     PipelineCache pipelineCache;
 

@@ -8,6 +8,8 @@
 #include "render/plan_pixel.h"
 #include "render/tiles.h"
 #include "vulkan/fallback_policy.h"
+#include "vulkan/workgroup_order.h"
+
 
 #include <algorithm>
 #include <thread>
@@ -153,6 +155,10 @@ private:
             .gridSize = cell.n,
             .sampleFlags = sampleFlags,
             .threshold = sampling_.threshold,
+            .workgroupStride = workgroupStride(
+                ((std::uint32_t(tile.width) + RT_WORKGROUP_SIZE_X - 1) / RT_WORKGROUP_SIZE_X) *
+                    ((std::uint32_t(tile.height) + RT_WORKGROUP_SIZE_Y - 1) / RT_WORKGROUP_SIZE_Y),
+                device_.quirks.hostCpu),
         };
     }
 
@@ -197,14 +203,22 @@ private:
         const TracePipeline& pipeline = device_.pipelineFor<Row>(countsOf(buffers), report_);
         const std::vector<SampleCell>& cells = levels.front();
         const Image& image = job_.image;
-        const int items = maxItems(cells.size() > 1);
+        // Where loops run to their end, one dispatch traces every sample of a pixel in order;
+        // its tiles are smaller by the samples, so that a dispatch does no more work than one of
+        // a sample each (a display driver's watchdog). Elsewhere one dispatch a sample.
+        const bool grid = cells.size() > 1 && device_.samplesInOneInvocation;
+        const bool sums = cells.size() > 1 && !grid;
+        const int items = grid ? std::max(1, maxItems(false) / int(cells.size())) : maxItems(sums);
         const int tileWidth = std::min({image.width, maxTileWidth, items});
-        const int tileHeight = std::min(image.height, items / tileWidth);
+        const int tileHeight = std::max(1, std::min(image.height, items / tileWidth));
         DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
-                                std::size_t(tileWidth) * std::size_t(tileHeight), cells.size() > 1, false);
+                                std::size_t(tileWidth) * std::size_t(tileHeight), sums, false);
         for (Tile tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
             tile.y += job_.rows.first;  // the kernel draws pixels of the whole image
-            for (std::size_t k = 0; k < cells.size(); ++k) {
+            if (grid)
+                device_.batch.add(pipeline, deviceScene,
+                                  pushConstants<Row>(tile, {0, 0, cells.front().n}, RT_SAMPLE_GRID), report_);
+            for (std::size_t k = 0; k < cells.size() && !grid; ++k) {
                 const std::uint32_t sampleFlags = (k == 0 ? RT_SAMPLE_FIRST : 0u) |
                                                   (k + 1 == cells.size() ? RT_SAMPLE_LAST : 0u);
                 device_.batch.add(pipeline, deviceScene, pushConstants<Row>(tile, cells[k], sampleFlags), report_);
