@@ -3,6 +3,7 @@
 #pragma once
 
 #include "image/compare.h"
+#include "image/image.h"
 #include "plan.h"
 
 #include <cstdint>
@@ -11,6 +12,17 @@
 
 namespace rt::bench {
 
+// What one render of a peer gave: its image and the figures the bench keeps of it.
+struct RenderRecord {
+    Image image;
+    double traceMs = 0;     // the tracing alone: GPU timestamps or the CPU's steady clock
+    double wallMs = 0;      // the whole render, readback and buildMs included
+    double buildMs = 0;     // an acceleration structure built within the render (embree's)
+    double pipelineMs = 0;  // kernel preparation, once per method and backend
+    std::uint64_t primaryRays = 0, refinedPixels = 0;
+    std::uint64_t sphereTests = 0;  // ray-sphere tests, where the peer counts them (tutorial)
+};
+
 struct Measurement {
     BenchCase what;
     std::string device, driver;
@@ -18,6 +30,7 @@ struct Measurement {
     int runs = 0;
     double medianMs = 0, minMs = 0, maxMs = 0;  // GPU timestamps or the CPU's steady clock
     double wallMedianMs = 0;                    // the whole render() call, readback included
+    double buildMedianMs = 0;  // the peer's own BVH build within each render, apart from the trace
     double setupMs = 0, pipelineMs = 0, firstDispatchMs = 0;  // one-off costs of peer, method
     std::uint64_t primaryRays = 0, refinedPixels = 0;
     std::uint64_t sphereTests = 0;  // where the peer counts them (tutorial)

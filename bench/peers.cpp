@@ -19,23 +19,23 @@ namespace {
 unsigned cores() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 // lavapipe runs its shaders on LP_NUM_THREADS threads, by default one per core.
-unsigned lavapipeThreads(const Backend& backend, const PeerOptions&) {
+unsigned lavapipeThreads(const Renderer& backend, const PeerOptions&) {
     if (!backend.deviceName().starts_with("llvmpipe")) return 0;
     if (const char* threads = std::getenv("LP_NUM_THREADS")) return unsigned(std::atoi(threads));
     return cores();
 }
 
 // The tutorial's algorithm on one thread, counting its sphere tests.
-class TutorialBackend final : public Backend {
+class TutorialRenderer final : public Renderer {
 public:
-    Image render(const Scene& scene, const RenderSettings&, RenderReport& report) override {
+    RenderRecord render(const Scene& scene, const RenderChoice&) override {
         const Timer timer;
-        Image image = peers::renderTutorial(scene, &report.sphereTests);
-        report.renderMs = report.traceMs = timer.milliseconds();
-        report.primaryRays = std::uint64_t(scene.width) * std::uint64_t(scene.height);
-        return image;
+        RenderRecord record;
+        record.image = peers::renderTutorial(scene, &record.sphereTests);
+        record.wallMs = record.traceMs = timer.milliseconds();
+        record.primaryRays = std::uint64_t(scene.width) * std::uint64_t(scene.height);
+        return record;
     }
-    std::string name() const override { return "tutorial"; }
     std::string deviceName() const override { return "CPU, 1 thread"; }
     std::string driverName() const override { return "the tutorial's C++ (bench/peers/tutorial_peer.cpp)"; }
 };
@@ -43,20 +43,21 @@ public:
 #ifdef RT_HAVE_EMBREE
 // Embree 3 on every core; building its BVH is part of the render's wall time, not of its
 // trace time (this program's GPU trace time leaves out its BVH build too).
-class EmbreeBackend final : public Backend {
+class EmbreeRenderer final : public Renderer {
 public:
-    explicit EmbreeBackend(unsigned threads) : threads_(threads ? threads : cores()) {}
-    Image render(const Scene& scene, const RenderSettings&, RenderReport& report) override {
+    explicit EmbreeRenderer(unsigned threads) : threads_(threads ? threads : cores()) {}
+    RenderRecord render(const Scene& scene, const RenderChoice&) override {
         const Timer timer;
         const peers::EmbreePeer peer(scene);
+        RenderRecord record;
+        record.buildMs = timer.milliseconds();
         const Timer trace;
-        Image image = peer.render(threads_);
-        report.traceMs = trace.milliseconds();
-        report.renderMs = timer.milliseconds();
-        report.primaryRays = std::uint64_t(scene.width) * std::uint64_t(scene.height);
-        return image;
+        record.image = peer.render(threads_);
+        record.traceMs = trace.milliseconds();
+        record.wallMs = timer.milliseconds();
+        record.primaryRays = std::uint64_t(scene.width) * std::uint64_t(scene.height);
+        return record;
     }
-    std::string name() const override { return "embree"; }
     std::string deviceName() const override {
         return "CPU, " + std::to_string(threads_) + " thread" + (threads_ == 1 ? "" : "s");
     }
@@ -82,27 +83,28 @@ const std::vector<Peer>& allPeers() {
         {.name = "gpu",
          .summary = "this program's Vulkan compute kernel",
          .make = [](const PeerOptions& o) {
-             return makeBackend({.kind = BackendKind::gpu, .device = o.device, .validation = o.validation});
+             return backendRenderer(
+                 makeBackend({.kind = BackendKind::gpu, .device = o.device, .validation = o.validation}));
          },
          .threads = lavapipeThreads},
         {.name = "cpu",
          .summary = "this program's CPU backend, the kernel's C++ twin",
          .make = [](const PeerOptions& o) {
-             return makeBackend({.kind = BackendKind::cpu, .threads = o.threads});
+             return backendRenderer(makeBackend({.kind = BackendKind::cpu, .threads = o.threads}));
          },
-         .threads = [](const Backend&, const PeerOptions& o) { return o.threads ? o.threads : cores(); }},
+         .threads = [](const Renderer&, const PeerOptions& o) { return o.threads ? o.threads : cores(); }},
         {.name = "tutorial",
          .summary = "the tutorial's algorithm as plain C++ on one thread",
-         .make = [](const PeerOptions&) -> std::unique_ptr<Backend> { return std::make_unique<TutorialBackend>(); },
-         .threads = [](const Backend&, const PeerOptions&) { return 1u; },
+         .make = [](const PeerOptions&) -> std::unique_ptr<Renderer> { return std::make_unique<TutorialRenderer>(); },
+         .threads = [](const Renderer&, const PeerOptions&) { return 1u; },
          .ownArithmetic = true},
 #ifdef RT_HAVE_EMBREE
         {.name = "embree",
          .summary = "Intel Embree 3, its sphere primitive and occlusion rays, on every core",
-         .make = [](const PeerOptions& o) -> std::unique_ptr<Backend> {
-             return std::make_unique<EmbreeBackend>(o.threads);
+         .make = [](const PeerOptions& o) -> std::unique_ptr<Renderer> {
+             return std::make_unique<EmbreeRenderer>(o.threads);
          },
-         .threads = [](const Backend&, const PeerOptions& o) { return o.threads ? o.threads : cores(); },
+         .threads = [](const Renderer&, const PeerOptions& o) { return o.threads ? o.threads : cores(); },
          .ownArithmetic = true},
 #endif
     };

@@ -1,9 +1,8 @@
 // What raytrace-bench compares: each peer is a way to render, a backend of this program or
-// another ray tracer wrapped as a Backend (bench/peers/). Adding a peer adds one row to
-// allPeers().
+// another ray tracer (bench/peers/), as a Renderer. Adding a peer adds one row to allPeers().
 #pragma once
 
-#include "render/backend.h"
+#include "renderer.h"
 
 #include <functional>
 #include <memory>
@@ -22,9 +21,9 @@ struct PeerOptions {
 struct Peer {
     std::string name;
     std::string summary;
-    std::function<std::unique_ptr<Backend>(const PeerOptions&)> make;
+    std::function<std::unique_ptr<Renderer>(const PeerOptions&)> make;
     // The threads it computes on, for the CSV; 0 where that is not known (a real GPU).
-    std::function<unsigned(const Backend&, const PeerOptions&)> threads;
+    std::function<unsigned(const Renderer&, const PeerOptions&)> threads;
     // Another ray tracer (tutorial, embree): its own arithmetic and one ray per pixel, so it
     // runs once a scene, without this program's methods, samplings or acceleration choice.
     bool ownArithmetic = false;

@@ -80,6 +80,7 @@ const std::vector<Column>& columns() {
         {"min_ms", [](const Row& r) { return number(r.m.minMs); }},
         {"max_ms", [](const Row& r) { return number(r.m.maxMs); }},
         {"wall_median_ms", [](const Row& r) { return number(r.m.wallMedianMs); }},
+        {"build_ms", [](const Row& r) { return r.m.buildMedianMs ? number(r.m.buildMedianMs) : std::string(); }},
         {"setup_ms", [](const Row& r) { return number(r.m.setupMs); }},
         {"pipeline_ms", [](const Row& r) { return number(r.m.pipelineMs); }},
         {"first_dispatch_ms", [](const Row& r) { return number(r.m.firstDispatchMs); }},

@@ -49,8 +49,8 @@ Runner::PeerState& Runner::peer(const std::string& name) {
     auto found = peers_.find(name);
     if (found != peers_.end()) return found->second;
     const Timer setup;
-    std::unique_ptr<Backend> backend = peerNamed(name).make(options_);
-    return peers_.emplace(name, PeerState{std::move(backend), setup.milliseconds(), {}}).first->second;
+    std::unique_ptr<Renderer> renderer = peerNamed(name).make(options_);
+    return peers_.emplace(name, PeerState{std::move(renderer), setup.milliseconds(), {}}).first->second;
 }
 
 double Runner::raysPerPixel(const BenchCase& c) const {
@@ -64,11 +64,10 @@ void Runner::calibrate() {
     for (const BenchCase& c : plan_.cases) {
         PeerState& state = peer(c.peer);
         if (state.methods.contains(c.method)) continue;
-        const RenderSettings one{.method = c.method};
-        RenderReport first, second, overhead;
-        state.backend->render(probe, one, first);
-        state.backend->render(probe, one, second);
-        state.backend->render(tiny, {.method = c.method, .sampling = {.gridSize = 4}}, overhead);
+        const RenderChoice one{.method = c.method};
+        const RenderRecord first = state.renderer->render(probe, one);
+        const RenderRecord second = state.renderer->render(probe, one);
+        const RenderRecord overhead = state.renderer->render(tiny, {.method = c.method, .sampling = {.gridSize = 4}});
         state.methods[c.method] = {
             .pipelineMs = first.pipelineMs,
             .firstDispatchMs = std::max(0.0, first.traceMs - second.traceMs),
@@ -83,10 +82,8 @@ void Runner::calibrate() {
     for (const BenchCase& c : plan_.cases) {
         if (!c.sampling.adaptive || adaptiveRays_.contains({c.scene, c.sampling.threshold})) continue;
         const Scene& scene = plan_.scenes[c.scene].scene;
-        if (!oneRay.contains(c.scene)) {
-            RenderReport report;
-            oneRay[c.scene] = peer(referencePeer).backend->render(scene, {.method = referenceMethod()}, report);
-        }
+        if (!oneRay.contains(c.scene))
+            oneRay[c.scene] = peer(referencePeer).renderer->render(scene, {.method = referenceMethod()}).image;
         const double refined = double(pixelsToRefine(oneRay[c.scene], c.sampling.threshold).size()) /
                                (double(scene.width) * double(scene.height));
         adaptiveRays_[{c.scene, c.sampling.threshold}] = 1 + 50 * refined;
@@ -120,40 +117,39 @@ const Image* Runner::reference(std::size_t scene, const std::string& key) const 
 
 Measurement Runner::run(const BenchCase& c) {
     PeerState& state = peer(c.peer);
-    Backend& backend = *state.backend;
+    Renderer& renderer = *state.renderer;
     const Scene& scene = plan_.scenes[c.scene].scene;
-    const RenderSettings settings{.method = c.method, .accel = c.accel, .sampling = c.sampling};
+    const RenderChoice choice{.method = c.method, .accel = c.accel, .sampling = c.sampling};
     const double load = loadAverage();
-    if (onceSeconds(c) <= ownWarmUpSeconds) {
-        RenderReport warmUp;
-        backend.render(scene, {.method = c.method, .accel = c.accel}, warmUp);  // caches, the JIT
-    }
+    if (onceSeconds(c) <= ownWarmUpSeconds)
+        renderer.render(scene, {.method = c.method, .accel = c.accel});  // caches, the JIT
 
-    std::vector<double> traces, walls;
-    Image image;
-    RenderReport last;
+    std::vector<double> traces, walls, builds;
+    RenderRecord last;
     double elapsed = 0;
     const RepeatRule& rule = plan_.repeat;
     while (int(traces.size()) < rule.minRuns ||
            (elapsed < rule.minSeconds && int(traces.size()) < rule.maxRuns)) {
         const Timer timer;
-        last = RenderReport{};
-        image = backend.render(scene, settings, last);
+        last = renderer.render(scene, choice);
         elapsed += timer.milliseconds() / 1000;
         traces.push_back(last.traceMs);
-        walls.push_back(last.renderMs + last.readbackMs);
+        walls.push_back(last.wallMs);
+        builds.push_back(last.buildMs);
     }
+    const Image& image = last.image;
     const OneOff& oneOff = state.methods.at(c.method);
     Measurement m{
         .what = c,
-        .device = backend.deviceName(),
-        .driver = backend.driverName(),
-        .threads = peerNamed(c.peer).threads(backend, options_),
+        .device = renderer.deviceName(),
+        .driver = renderer.driverName(),
+        .threads = peerNamed(c.peer).threads(renderer, options_),
         .runs = int(traces.size()),
         .medianMs = median(traces),
         .minMs = *std::min_element(traces.begin(), traces.end()),
         .maxMs = *std::max_element(traces.begin(), traces.end()),
         .wallMedianMs = median(walls),
+        .buildMedianMs = median(builds),
         .setupMs = state.setupMs,
         .pipelineMs = oneOff.pipelineMs,
         .firstDispatchMs = oneOff.firstDispatchMs,

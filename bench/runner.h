@@ -31,7 +31,7 @@ private:
         double secondsPerWork = 0, secondsPerDispatch = 0;
     };
     struct PeerState {
-        std::unique_ptr<Backend> backend;
+        std::unique_ptr<Renderer> renderer;
         double setupMs = 0;
         std::map<Method, OneOff> methods;
     };

@@ -30,7 +30,7 @@ add_executable(raytrace_tests
   seed_test.cpp
   tga_test.cpp
   validation_test.cpp)
-target_link_libraries(raytrace_tests PRIVATE raytracer GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(raytrace_tests PRIVATE raytracer raytrace_bench_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(raytrace_tests PRIVATE
   RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RT_RAYTRACE_EXE="$<TARGET_FILE:raytrace>"

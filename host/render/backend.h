@@ -62,8 +62,6 @@ struct RenderReport {
     double traceMs = 0;
     std::uint64_t primaryRays = 0;    // sample positions traced, counted by the kernel
     std::uint64_t refinedPixels = 0;  // adaptive sampling: pixels given more than one ray
-    std::uint64_t sphereTests = 0;    // ray-sphere tests, where a renderer counts them (the
-                                      // bench's tutorial peer): 0 where it does not
     std::vector<std::string> notes;  // what the backend chose, and why
     Method method = Method::seed;    // and its counts, which renderNotes() words
     PixelTally tally;

@@ -22,7 +22,6 @@ void addReport(RenderReport& total, const RenderReport& band) {
     total.traceMs += band.traceMs;
     total.primaryRays += band.primaryRays;
     total.refinedPixels += band.refinedPixels;
-    total.sphereTests += band.sphereTests;
     total.method = band.method;
     total.tally.pixels += band.tally.pixels;
     total.tally.uncertain += band.tally.uncertain;
