@@ -3,10 +3,9 @@
 #include "base/errors.h"
 #include "peers/tutorial_peer.h"
 #include "base/timer.h"
+
 #ifdef RT_HAVE_EMBREE
 #include "peers/embree_peer.h"
-
-#include <embree3/rtcore_config.h>
 #endif
 
 #include <cstdlib>
@@ -41,33 +40,34 @@ public:
 };
 
 #ifdef RT_HAVE_EMBREE
-// Embree 3 on every core; building its BVH is part of the render's wall time, not of its
-// trace time (this program's GPU trace time leaves out its BVH build too).
+// Embree 3 (bench/peers/embree_peer.h). Its BVH is built within each render, reported apart
+// (build_ms) and left out of the trace time, as this program's GPU trace time leaves out its
+// BVH build too.
 class EmbreeRenderer final : public Renderer {
 public:
-    explicit EmbreeRenderer(unsigned threads) : threads_(threads ? threads : cores()) {}
+    explicit EmbreeRenderer(const peers::EmbreeOptions& options) : peer_(options), threads_(options.threads) {}
     RenderRecord render(const Scene& scene, const RenderChoice&) override {
-        const Timer timer;
-        const peers::EmbreePeer peer(scene);
-        RenderRecord record;
-        record.buildMs = timer.milliseconds();
-        const Timer trace;
-        record.image = peer.render(threads_);
-        record.traceMs = trace.milliseconds();
-        record.wallMs = timer.milliseconds();
-        record.primaryRays = std::uint64_t(scene.width) * std::uint64_t(scene.height);
-        return record;
+        peers::EmbreeRender render = peer_.render(scene);
+        return {.image = std::move(render.image),
+                .traceMs = render.traceMs,
+                .wallMs = render.buildMs + render.traceMs,
+                .buildMs = render.buildMs,
+                .primaryRays = std::uint64_t(scene.width) * std::uint64_t(scene.height)};
     }
     std::string deviceName() const override {
         return "CPU, " + std::to_string(threads_) + " thread" + (threads_ == 1 ? "" : "s");
     }
-    std::string driverName() const override {
-        return "Embree " RTC_VERSION_STRING;
-    }
+    std::string driverName() const override { return peer_.description(); }
 
 private:
+    peers::EmbreePeer peer_;
     unsigned threads_;
 };
+
+std::unique_ptr<Renderer> makeEmbree(const PeerOptions& o, bool packets) {
+    return std::make_unique<EmbreeRenderer>(
+        peers::EmbreeOptions{.threads = o.threads ? o.threads : cores(), .packets = packets});
+}
 #endif
 
 }  // namespace
@@ -100,10 +100,13 @@ const std::vector<Peer>& allPeers() {
          .ownArithmetic = true},
 #ifdef RT_HAVE_EMBREE
         {.name = "embree",
-         .summary = "Intel Embree 3, its sphere primitive and occlusion rays, on every core",
-         .make = [](const PeerOptions& o) -> std::unique_ptr<Renderer> {
-             return std::make_unique<EmbreeRenderer>(o.threads);
-         },
+         .summary = "Intel Embree 3 as an expert calls it: native-width packets, BVH quality high, FTZ/DAZ, 8x8 tiles",
+         .make = [](const PeerOptions& o) { return makeEmbree(o, true); },
+         .threads = [](const Renderer&, const PeerOptions& o) { return o.threads ? o.threads : cores(); },
+         .ownArithmetic = true},
+        {.name = "embree-single",
+         .summary = "the same Embree peer with every ray alone (rtcIntersect1, rtcOccluded1)",
+         .make = [](const PeerOptions& o) { return makeEmbree(o, false); },
          .threads = [](const Renderer&, const PeerOptions& o) { return o.threads ? o.threads : cores(); },
          .ownArithmetic = true},
 #endif

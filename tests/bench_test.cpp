@@ -1,5 +1,9 @@
 // raytrace-bench (bench/) end to end: the real program on lavapipe, a CSV that bench/plot.py
 // can read, with plausible numbers and the errors the references must have.
+#include "image/compare.h"
+#include "peers.h"
+#include "scene/parse.h"
+#include "scene/random_scene.h"
 #include "support.h"
 
 #include <gtest/gtest.h>
@@ -58,7 +62,7 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
     for (const char* column :
          {"plan", "date", "commit", "host_cpu", "host_threads", "load_average", "group", "scene", "width", "height",
           "spheres", "lights", "peer", "device", "driver", "threads", "method", "accel", "reference_method",
-          "spp", "threshold", "runs", "median_ms", "min_ms", "max_ms", "wall_median_ms", "setup_ms",
+          "spp", "threshold", "runs", "median_ms", "min_ms", "max_ms", "wall_median_ms", "build_ms", "setup_ms",
           "pipeline_ms", "first_dispatch_ms", "primary_rays", "rays_per_pixel", "refined_pixels",
           "sphere_tests", "fma_per_s",
           "reference_spp", "num_bad_fraction", "num_max_step", "num_psnr_db", "bad_fraction",
@@ -70,7 +74,7 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
         peers.insert(row.at("peer"));
         EXPECT_EQ(row.at("plan"), "smoke");
         EXPECT_GT(number(row, "fma_per_s"), 1e8) << "any core does more than this";
-        const bool own = row.at("peer") == "tutorial" || row.at("peer") == "embree";
+        const bool own = row.at("peer") == "tutorial" || row.at("peer").starts_with("embree");
         EXPECT_EQ(row.at("method") == "own", own) << row.at("peer");
         EXPECT_EQ(row.at("accel") == "own", own) << row.at("peer");
         if (row.at("peer") == "tutorial") {
@@ -79,6 +83,12 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
                       number(row, "width") * number(row, "height") * number(row, "spheres"));
         } else {
             EXPECT_EQ(row.at("sphere_tests"), "") << row.at("peer") << " does not count them";
+        }
+        // Embree builds its BVH within each render and says how long apart from the trace.
+        if (row.at("peer").starts_with("embree")) {
+            EXPECT_GT(number(row, "build_ms"), 0) << row.at("peer");
+        } else {
+            EXPECT_EQ(row.at("build_ms"), "") << row.at("peer");
         }
         EXPECT_FALSE(row.at("commit").empty());
         EXPECT_FALSE(row.at("device").empty());
@@ -178,6 +188,65 @@ TEST(BenchInput, RefusesAnUnknownPeerOrPlanAndWritesNothing) {
     EXPECT_NE(plan.err.find("unknown plan 'huge'"), std::string::npos) << plan.err;
     EXPECT_FALSE(std::filesystem::exists(directory / "results.csv"));
 }
+
+// The peers through their own interface, in this process.
+TEST(BenchPeers, TheTutorialPeerCountsItsSphereTests) {
+    // Two spheres, no light, no reflection: each pixel's one ray tests both spheres and stops.
+    Scene scene = randomScene({.seed = 4, .spheres = 2, .width = 40, .height = 30, .lights = 0});
+    for (Material& m : scene.materials) m.reflection = 0;
+    const bench::RenderRecord record = bench::peerNamed("tutorial").make({})->render(scene, {});
+    EXPECT_EQ(record.sphereTests, 40u * 30u * 2u);
+    EXPECT_EQ(record.primaryRays, 40u * 30u);
+    EXPECT_EQ(record.image.width, 40);
+    EXPECT_EQ(record.image.height, 30);
+}
+
+TEST(BenchPeers, TheProgramsBackendsAsPeersGiveTheirImagesAndCounts) {
+    const Scene scene = randomScene({.seed = 5, .spheres = 12, .width = 64, .height = 48});
+    const bench::RenderChoice choice{.method = Method::seed, .sampling = {.gridSize = 2}};
+    const bench::RenderRecord cpu = bench::peerNamed("cpu").make({.threads = 2})->render(scene, choice);
+    const bench::RenderRecord gpu = bench::peerNamed("gpu").make({.validation = true})->render(scene, choice);
+    EXPECT_EQ(cpu.primaryRays, 64u * 48u * 4u);
+    EXPECT_EQ(gpu.primaryRays, cpu.primaryRays);
+    EXPECT_EQ(cpu.sphereTests, 0u) << "the backends do not count them";
+    EXPECT_GE(gpu.wallMs, gpu.traceMs);
+    if (test::onLavapipe()) {
+        EXPECT_EQ(compareImages(gpu.image, cpu.image).differentPixels, 0u);
+    }
+}
+
+#ifdef RT_HAVE_EMBREE
+// The Embree peers trace the tutorial's algorithm. On the default scene they give its very
+// bytes (measured: 0 pixels differ). With many small spheres they differ where the tutorial's
+// own sphere test cancels (B * B - dist * dist + r * r at a distance of 1000): measured on
+// this 64-sphere scene, 694 pixels of 23 751 (2.9 %) differ, 83 (0.35 %) by more than a step,
+// and Embree is the one nearer the reference (100 bad pixels against the tutorial's 1717 at
+// 512 spheres, 640 x 480). The bound on bad pixels, 0.5 %, is the measured 0.35 % with room for
+// another ISA's rounding.
+TEST(BenchPeers, EmbreeRendersTheTutorialsImage) {
+    const Scene defaultScene = loadScene(RT_SOURCE_DIR "/scenes/codermind.txt");
+    const Scene dense = randomScene({.seed = 6, .spheres = 64, .width = 203, .height = 117});
+    const Image tutorialDefault = bench::peerNamed("tutorial").make({})->render(defaultScene, {}).image;
+    const Image tutorialDense = bench::peerNamed("tutorial").make({})->render(dense, {}).image;
+    const Image reference = bench::peerNamed("cpu").make({})->render(dense, {.method = Method::float64}).image;
+    const std::size_t tutorialBad = compareImages(tutorialDense, reference).badPixels;
+    for (const char* peer : {"embree", "embree-single"}) {
+        const std::unique_ptr<bench::Renderer> embree = bench::peerNamed(peer).make({.threads = 2});
+        EXPECT_EQ(compareImages(embree->render(defaultScene, {}).image, tutorialDefault).differentPixels, 0u) << peer;
+        const bench::RenderRecord record = embree->render(dense, {});
+        ASSERT_EQ(record.image.width, dense.width);
+        ASSERT_EQ(record.image.height, dense.height);
+        const ImageError error = compareImages(record.image, tutorialDense);
+        EXPECT_GT(error.differentPixels, 0u) << peer << ": the tutorial's cancellation shows here";
+        EXPECT_LE(error.badFraction, 0.005) << peer;
+        EXPECT_LT(compareImages(record.image, reference).badPixels, tutorialBad) << peer;
+        EXPECT_GT(record.buildMs, 0) << peer;
+        EXPECT_GT(record.traceMs, 0) << peer;
+        EXPECT_GE(record.wallMs, record.buildMs + record.traceMs) << peer;
+        EXPECT_EQ(record.primaryRays, std::uint64_t(dense.width) * std::uint64_t(dense.height)) << peer;
+    }
+}
+#endif
 
 }  // namespace
 }  // namespace rt
