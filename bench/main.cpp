@@ -14,7 +14,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <thread>
 #include <unistd.h>
 
@@ -31,7 +33,20 @@ struct Options {
     PeerOptions peer;
     double maxCaseMinutes = 6;
     std::filesystem::path scenes = RT_SOURCE_DIR "/scenes";
+    std::vector<std::filesystem::path> userScenes;
+    std::optional<std::filesystem::path> driver;
 };
+
+// The Vulkan loader reads VK_DRIVER_FILES when the first instance is created: set before any
+// peer is made, it is the only driver this process loads.
+void useDriver(const std::filesystem::path& manifest) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(manifest, error))
+        throw InputError(manifest.string() + ": --driver: no such Vulkan driver manifest (a JSON file, "
+                         "e.g. /usr/share/vulkan/icd.d/lvp_icd.x86_64.json or .local-lavapipe/lvp_icd.json)");
+    const std::string path = std::filesystem::absolute(manifest).string();
+    setenv("VK_DRIVER_FILES", path.c_str(), 1);
+}
 
 std::string label(const Plan& plan, const BenchCase& c) {
     if (peerNamed(c.peer).ownArithmetic) return plan.scenes[c.scene].name + " " + c.peer;
@@ -43,7 +58,8 @@ std::string label(const Plan& plan, const BenchCase& c) {
 
 int run(Options options) {
     if (options.quick) options.plan = "quick";
-    const Plan plan = makePlan(options.plan, options.peers, options.scenes);
+    if (options.driver) useDriver(*options.driver);
+    const Plan plan = makePlan(options.plan, options.peers, options.scenes, options.userScenes);
     std::error_code error;
     std::filesystem::create_directories(options.out, error);
     if (error) throw InputError(options.out.string() + ": cannot create the folder: " + error.message());
@@ -121,6 +137,12 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--scenes", options.scenes, "the folder holding codermind.txt")
         ->capture_default_str();
+    app.add_option("--scene", options.userScenes,
+                   "scene files of your own: measured instead of the plan's scenes, each against every "
+                   "peer, method and the plan's samplings");
+    app.add_option("--driver", options.driver,
+                   "the Vulkan driver manifest to load (sets VK_DRIVER_FILES), e.g. .local-lavapipe/lvp_icd.json "
+                   "from scripts/local-lavapipe; the CSV's driver column names it");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

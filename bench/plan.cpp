@@ -5,6 +5,8 @@
 #include "scene/parse.h"
 #include "scene/random_scene.h"
 
+#include <algorithm>
+
 namespace rt::bench {
 
 namespace {
@@ -149,12 +151,29 @@ Method referenceMethod() {
     return allMethods().front().method;
 }
 
+// A user's scene is named by its file name without .txt; a second of the same name gets "-2".
+std::string sceneName(const std::filesystem::path& file, const Plan& plan) {
+    const std::string stem = file.stem().string();
+    std::string name = stem;
+    for (int n = 2; std::any_of(plan.scenes.begin(), plan.scenes.end(),
+                                [&](const BenchScene& s) { return s.name == name; });
+         ++n)
+        name = stem + "-" + std::to_string(n);
+    return name;
+}
+
 Plan makePlan(const std::string& name, const std::vector<std::string>& peers,
-              const std::filesystem::path& scenesDirectory) {
+              const std::filesystem::path& scenesDirectory,
+              const std::vector<std::filesystem::path>& userScenes) {
     const Spec spec = specFor(name);
     for (const std::string& peer : peers) peerNamed(peer);  // refuse unknown names now
     Plan plan{.name = name, .referenceGrid = spec.referenceGrid, .repeat = spec.repeat};
     Builder builder(plan, peers);
+    if (!userScenes.empty()) {
+        for (const std::filesystem::path& file : userScenes)
+            builder.addAccuracyScene(sceneName(file, plan), loadScene(file), spec);
+        return plan;
+    }
     if (spec.defaultScene)
         builder.addAccuracyScene("codermind", loadScene(scenesDirectory / "codermind.txt"), spec);
     for (int spheres : spec.headlineSpheres)

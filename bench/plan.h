@@ -50,9 +50,13 @@ struct Plan {
     RepeatRule repeat;
 };
 
-// "full", "quick" (under a minute here) or "smoke" (seconds: what the tests run).
+// "full", "quick" (under a minute here) or "smoke" (seconds: what the tests run). With
+// userScenes, those scene files instead of the plan's scenes, each with its references against
+// every peer, method and the plan's samplings (named by their file names); a bad file is an
+// InputError naming its file and line.
 Plan makePlan(const std::string& name, const std::vector<std::string>& peers,
-              const std::filesystem::path& scenesDirectory);
+              const std::filesystem::path& scenesDirectory,
+              const std::vector<std::filesystem::path>& userScenes = {});
 
 // The method every error is measured against: `double` (the reference semantics) where it
 // exists, else `robust`, else the first method there is.

@@ -1,11 +1,14 @@
 #!/usr/bin/python3
 """Charts and tables from raytrace-bench's results.csv.
 
-    bench/plot.py DIR/results.csv --out DIR [--markdown docs/benchmarks.md]
+    bench/plot.py DIR/results.csv [MORE.csv ...] --out DIR [--markdown docs/benchmarks.md]
 
 writes, in DIR, speed_accuracy, scaling and peer_ratio as .png and .svg, and the tables as
 tables.md; with --markdown, the tables replace instead what stands between the markers
 <!-- tables:begin --> and <!-- tables:end --> in that file.
+Several CSVs (runs on two drivers, say: raytrace-bench --driver) are charted side by side: a
+peer whose driver or device differs between them is named by it, "gpu (Mesa 25.0.7)"; a peer
+measured alike in several files keeps the first file's rows.
 Exit codes: 0 done, 2 bad input (a missing file or column, a value that is not a number).
 """
 
@@ -13,6 +16,7 @@ import argparse
 import csv
 import math
 import os
+import re
 import sys
 from collections import defaultdict
 
@@ -36,6 +40,8 @@ NUMBERS = {"width", "height", "spheres", "median_ms", "min_ms", "max_ms", "wall_
            "runs", "load_average", "host_threads", "primary_rays", "fma_per_s"}
 OPTIONAL_NUMBERS = {"threshold", "threads", "reference_spp", "num_bad_fraction", "num_max_step",
                     "num_psnr_db", "bad_fraction", "max_step", "psnr_db", "sphere_tests"}
+# Columns that later versions of raytrace-bench added: an older CSV without them still reads.
+LATER_NUMBERS = {"build_ms"}
 TEXT = {"plan", "date", "commit", "host_cpu", "group", "scene", "peer", "device", "driver",
         "method", "accel", "reference_method", "spp"}
 # A ray-sphere test (the tutorial's hitSphere: a difference, two dot products, a square and a
@@ -59,9 +65,9 @@ def read_results(path):
             rows = []
             for row in reader:
                 line = reader.line_num
-                for name in NUMBERS | OPTIONAL_NUMBERS:
-                    text = row[name]
-                    if text in ("", None) and name in OPTIONAL_NUMBERS:
+                for name in NUMBERS | OPTIONAL_NUMBERS | LATER_NUMBERS:
+                    text = row.get(name)
+                    if text in ("", None) and name in OPTIONAL_NUMBERS | LATER_NUMBERS:
                         row[name] = None
                         continue
                     try:
@@ -78,9 +84,58 @@ def read_results(path):
     return rows
 
 
+def short_driver(row):
+    """ "Mesa 25.0.7" of "llvmpipe Mesa 25.0.7-2~bpo12+1 (LLVM 15.0.6)", else the whole name."""
+    found = re.search(r"Mesa \d+(\.\d+)*", row["driver"])
+    return found.group(0) if found else row["driver"]
+
+
+def vector_bits(row):
+    """ "512 bits" of "llvmpipe (LLVM 15.0.6, 512 bits)": LP_NATIVE_VECTOR_WIDTH shows there."""
+    found = re.search(r"\d+ bits", row["device"])
+    return found.group(0) if found else row["device"]
+
+
+def merge(runs):
+    """One list of rows from several files' rows: a peer whose driver or device differs
+    between the files is renamed "peer (driver[, N bits])"; a case measured again by the same
+    peer on the same driver keeps the first file's row."""
+    if len(runs) == 1:
+        return runs[0]
+    drivers, devices = defaultdict(set), defaultdict(set)
+    for rows in runs:
+        for r in rows:
+            drivers[r["peer"]].add(r["driver"])
+            devices[r["peer"]].add(r["device"])
+    merged, seen = [], set()
+    for rows in runs:
+        for r in rows:
+            peer = r["peer"]
+            parts = ([short_driver(r)] if len(drivers[peer]) > 1 else []) + \
+                    ([vector_bits(r)] if len(devices[peer]) > 1 else [])
+            if parts:
+                r = dict(r, peer=f"{peer} ({', '.join(parts)})")
+            key = (r["peer"], r["group"], r["scene"], r["width"], r["height"], r["method"], r["accel"],
+                   r["spp"], r["threshold"])
+            if key not in seen:
+                seen.add(key)
+                merged.append(r)
+    return merged
+
+
+def is_gpu(row):
+    return row["peer"] == "gpu" or row["peer"].startswith("gpu (")
+
+
 def title(rows, what):
-    gpu = next((r for r in rows if r["peer"] == "gpu"), rows[0])
-    return (f"{what}\n{gpu['device']} · {gpu['driver']}\n{rows[0]['host_cpu']} "
+    gpus = list(dict.fromkeys((r["device"], r["driver"]) for r in rows if is_gpu(r))) or \
+        [(rows[0]["device"], rows[0]["driver"])]
+    if len(gpus) == 1:
+        gpu = f"{gpus[0][0]} · {gpus[0][1]}"
+    else:  # two drivers side by side: their short names
+        gpu = " | ".join(f"{short_driver({'driver': driver})}, {vector_bits({'device': device})}"
+                         for device, driver in gpus)
+    return (f"{what}\n{gpu}\n{rows[0]['host_cpu']} "
             f"({int(rows[0]['host_threads'])} threads) · {rows[0]['date'][:10]} · commit {rows[0]['commit']}")
 
 
@@ -125,8 +180,12 @@ def save(figure, out, name):
 
 
 def method_key(row):
-    """What colours a point: the method, or for another ray tracer its name."""
-    return row["peer"] if row["method"] == "own" else row["method"]
+    """What colours a point: the method, or for another ray tracer its name; with two drivers
+    the method and the driver."""
+    if row["method"] == "own":
+        return row["peer"]
+    named = row["peer"].find(" (")
+    return row["method"] + (row["peer"][named:] if named >= 0 else "")
 
 
 def speed_accuracy(rows, out):
@@ -157,7 +216,7 @@ def speed_accuracy(rows, out):
             for r in here:
                 c = colour[method_key(r)]
                 ax.scatter(r["median_ms"], value(r), marker=marker(r), s=110 if r["spp"] == "adaptive" else 45,
-                           facecolors="none" if r["peer"] == "gpu" else c, edgecolors=c,
+                           facecolors="none" if is_gpu(r) else c, edgecolors=c,
                            linewidths=1.5, zorder=3)
                 if r["method"] == "auto":
                     ax.annotate("auto", (r["median_ms"], value(r)), textcoords="offset points",
@@ -264,10 +323,12 @@ def ratio_rows(rows):
         by_case[(r["scene"], r["method"], r["accel"], r["spp"])][r["peer"]] = r["median_ms"]
     result = []
     for (scene, method, accel, spp), peers in by_case.items():
-        if "gpu" in peers and "cpu" in peers:
+        if "cpu" not in peers:
+            continue
+        for gpu in sorted(p for p in peers if p == "gpu" or p.startswith("gpu (")):
             what = f"{scene} {method}" + ("" if accel == "auto" else f" accel {accel}")
-            result.append((f"{what} {spp} spp" if spp != "adaptive" else f"{what} adaptive",
-                           peers["gpu"] / peers["cpu"], spp))
+            label = f"{what} {spp} spp" if spp != "adaptive" else f"{what} adaptive"
+            result.append((label + ("" if gpu == "gpu" else gpu[3:]), peers[gpu] / peers["cpu"], spp))
     return result
 
 
@@ -378,8 +439,8 @@ def peer_table(rows):
     lines = ["", "### Peers (1 spp, 640×480 unless the scene says otherwise)", "",
              f"Ceiling: {rows[0]['fma_per_s'] / 1e9:.1f} G FMA/s on {int(rows[0]['host_threads'])} threads, "
              f"so at most {ceiling / 1e9:.2f} G sphere tests/s at {OPERATIONS_PER_TEST} operations a test.", "",
-             "| scene | peer | ms (median) | × faster than tutorial | ÷ embree | M rays/s | G sphere tests/s (brute-force work ÷ time) | % of ceiling |",
-             "|---|---|---:|---:|---:|---:|---:|---:|"]
+             "| scene | peer | ms (median) | BVH build ms (apart) | × faster than tutorial | ÷ embree | M rays/s | G sphere tests/s (brute-force work ÷ time) | % of ceiling |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for scene, series in by_scene.items():
         tutorial, embree = series.get("tutorial"), series.get("embree")
         tests = tutorial["sphere_tests"] if tutorial else None
@@ -388,7 +449,7 @@ def peer_table(rows):
             speedup = f"{tutorial['median_ms'] / r['median_ms']:.1f}" if tutorial else ""
             versus_embree = f"{r['median_ms'] / embree['median_ms']:.2f}" if embree else ""
             rate = tests / (r["median_ms"] / 1e3) if tests else None
-            lines.append(f"| {scene} | {name} | {r['median_ms']:.1f} | {speedup} | {versus_embree} | "
+            lines.append(f"| {scene} | {name} | {r['median_ms']:.1f} | {cell(r.get('build_ms'))} | {speedup} | {versus_embree} | "
                          f"{r['primary_rays'] / r['median_ms'] / 1e3:.1f} | {cell(rate and rate / 1e9)} | "
                          f"{cell(rate and 100 * rate / ceiling, '{:.0f}')} |")
     return lines
@@ -415,12 +476,12 @@ def replace_tables(path, text):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", help="results.csv from raytrace-bench")
+    parser.add_argument("results", nargs="+", help="results.csv from raytrace-bench; several: side by side")
     parser.add_argument("--out", required=True, help="folder for the charts and tables.md")
     parser.add_argument("--markdown", help="a Markdown file whose tables section to replace")
     args = parser.parse_args()
     try:
-        rows = read_results(args.results)
+        rows = merge([read_results(path) for path in args.results])
         os.makedirs(args.out, exist_ok=True)
         speed_accuracy(rows, args.out)
         scaling(rows, args.out)

@@ -26,7 +26,7 @@ std::string samplingLabel(const Sampling& s) {
 
 void printSummary(const Plan& plan, const std::vector<Measurement>& measurements, std::ostream& out) {
     char line[256];
-    std::snprintf(line, sizeof line, "%-16s %-10s %-8s %-8s %-5s %-12s %11s %8s %7s %9s %8s\n", "scene",
+    std::snprintf(line, sizeof line, "%-16s %-10s %-13s %-8s %-5s %-12s %11s %8s %7s %9s %8s\n", "scene",
                   "group", "peer", "method", "accel", "spp", "median ms", "x cpu", "rays/px", "bad %",
                   "PSNR dB");
     out << line;
@@ -52,7 +52,7 @@ void printSummary(const Plan& plan, const std::vector<Measurement>& measurements
                     r.what.accel == Accel::automatic && samplesPerPixel(r.what.sampling) == 1 &&
                     !r.what.sampling.adaptive)
                     ratio = m.medianMs / r.medianMs;
-        std::snprintf(line, sizeof line, "%-16s %-10s %-8s %-8s %-5s %-12s %11.2f %8.2f %7.2f %9s %8s\n",
+        std::snprintf(line, sizeof line, "%-16s %-10s %-13s %-8s %-5s %-12s %11.2f %8.2f %7.2f %9s %8s\n",
                       plan.scenes[m.what.scene].name.c_str(), m.what.group.c_str(),
                       m.what.peer.c_str(), own ? "own" : std::string(methodInfo(m.what.method).name).c_str(),
                       own ? "own" : accelName(m.what.accel),

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -186,6 +187,70 @@ TEST(BenchInput, RefusesAnUnknownPeerOrPlanAndWritesNothing) {
     const auto plan = test::runProgram(RT_BENCH_EXE, {"--plan", "huge", "--out", directory.path().string()});
     EXPECT_EQ(plan.exitCode, 2);
     EXPECT_NE(plan.err.find("unknown plan 'huge'"), std::string::npos) << plan.err;
+    EXPECT_FALSE(std::filesystem::exists(directory / "results.csv"));
+}
+
+// A user's scene, small enough for the smoke plan: two spheres that see each other, one light.
+constexpr const char* userScene =
+    "Scene { Version.Major = 1; Version.Minor = 0; Image.Width = 40; Image.Height = 30;\n"
+    "        NumberOfMaterials = 1; NumberOfSpheres = 2; NumberOfLights = 1; }\n"
+    "Material0 { Diffuse = 1.0, 0.5, 0.2; Reflection = 0.5; }\n"
+    "Sphere0 { Center = 14.0, 15.0, 0.0; Size = 9.0; Material.Id = 0; }\n"
+    "Sphere1 { Center = 29.0, 15.0, 0.0; Size = 7.0; Material.Id = 0; }\n"
+    "Light0 { Position = 0.0, 0.0, -100.0; Intensity = 1.0, 1.0, 1.0; }\n";
+
+TEST(BenchInput, MeasuresTheUsersOwnScenesInsteadOfThePlans) {
+    const test::TemporaryDirectory directory;
+    test::writeText(directory / "mine.txt", userScene);
+    std::filesystem::create_directories(directory / "again");
+    test::writeText(directory / "again" / "mine.txt", userScene);
+    // The environment names a driver that is not there: --driver must be what the loader reads.
+    test::Process bench({RT_BENCH_EXE, "--plan", "smoke", "--validate", "--out", directory.path().string(),
+                         "--driver", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", "--scene",
+                         (directory / "mine.txt").string(), (directory / "again" / "mine.txt").string()},
+                        {{"VK_DRIVER_FILES", (directory / "no-such-driver.json").string()}});
+    const test::ProcessResult result = bench.wait();
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    std::vector<std::string> header;
+    const Table rows = readCsv(test::readText(directory / "results.csv"), header);
+    std::set<std::string> scenes, groups, peers;
+    for (const auto& row : rows) {
+        scenes.insert(row.at("scene"));
+        groups.insert(row.at("group"));
+        peers.insert(row.at("peer"));
+        EXPECT_EQ(row.at("width"), "40");
+        EXPECT_EQ(row.at("height"), "30");
+        EXPECT_EQ(row.at("spheres"), "2");
+        if (row.at("peer") == "gpu") {
+            EXPECT_NE(row.at("driver").find("Mesa"), std::string::npos) << row.at("driver");
+        }
+    }
+    EXPECT_EQ(scenes, (std::set<std::string>{"mine", "mine-2"})) << "the plan's own scenes are not measured";
+    EXPECT_EQ(groups, (std::set<std::string>{"reference", "accuracy", "threshold"}));
+    for (const std::string& peer : bench::defaultPeers()) EXPECT_TRUE(peers.contains(peer)) << peer;
+    for (const MethodInfo& method : allMethods()) {
+        const bool measured = std::any_of(rows.begin(), rows.end(), [&](const auto& row) {
+            return row.at("peer") == "gpu" && row.at("scene") == "mine-2" && row.at("method") == method.name;
+        });
+        EXPECT_TRUE(measured) << method.name;
+    }
+}
+
+TEST(BenchInput, RefusesABadSceneOrDriverFileAndWritesNothing) {
+    const test::TemporaryDirectory directory;
+    std::string bad = userScene;
+    bad.replace(bad.find("Size = 9.0"), 10, "Size = -9.0");
+    test::writeText(directory / "bad.txt", bad);
+    const auto scene = test::runProgram(RT_BENCH_EXE, {"--plan", "smoke", "--out", directory.path().string(),
+                                                       "--scene", (directory / "bad.txt").string()});
+    EXPECT_EQ(scene.exitCode, 2);
+    EXPECT_NE(scene.err.find("bad.txt:4: Sphere0: Size -9 is not a positive radius"), std::string::npos)
+        << scene.err;
+    const auto driver = test::runProgram(RT_BENCH_EXE, {"--plan", "smoke", "--out", directory.path().string(),
+                                                        "--driver", (directory / "none.json").string()});
+    EXPECT_EQ(driver.exitCode, 2);
+    EXPECT_NE(driver.err.find("none.json: --driver: no such Vulkan driver manifest"), std::string::npos)
+        << driver.err;
     EXPECT_FALSE(std::filesystem::exists(directory / "results.csv"));
 }
 

@@ -45,6 +45,38 @@ TEST(Plot, PutsTheTablesBetweenTheMarkersOfAMarkdownFile) {
     EXPECT_FALSE(std::filesystem::exists(directory / "tables.md"));  // they went into the page
 }
 
+// Two runs on two drivers (raytrace-bench --driver): the gpu peer once for each driver, side by
+// side; the peers that ran alike in both (cpu, tutorial, embree) once, from the first file.
+TEST(Plot, ChartsTwoDriversSideBySide) {
+    const test::TemporaryDirectory directory;
+    const std::string csv = test::readText(results);
+    const std::string from = "llvmpipe Mesa 22.3.6 (LLVM 15.0.6)";
+    std::string other = csv;
+    std::size_t gpuRows = 0;
+    for (std::size_t at = other.find(from); at != std::string::npos; at = other.find(from, at), ++gpuRows)
+        other.replace(at, from.size(), "llvmpipe Mesa 25.0.7-2~bpo12+1 (LLVM 15.0.6)");
+    ASSERT_GT(gpuRows, 0u);
+    test::writeText(directory / "mesa25.csv", other);
+    const auto result = test::runProgram(
+        python, {plot, results, (directory / "mesa25.csv").string(), "--out", directory.path().string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::string tables = test::readText(directory / "tables.md");
+    const auto count = [&](const std::string& text) {
+        std::size_t n = 0;
+        for (std::size_t at = tables.find(text); at != std::string::npos; at = tables.find(text, at + 1)) ++n;
+        return n;
+    };
+    EXPECT_GT(count("| gpu (Mesa 22.3.6) |"), 0u) << tables;
+    EXPECT_EQ(count("| gpu (Mesa 22.3.6) |"), count("| gpu (Mesa 25.0.7) |"));
+    EXPECT_EQ(count("| gpu |"), 0u) << "with two drivers no gpu row is left unnamed";
+    const test::TemporaryDirectory single;
+    ASSERT_EQ(test::runProgram(python, {plot, results, "--out", single.path().string()}).exitCode, 0);
+    const std::string one = test::readText(single / "tables.md");
+    std::size_t cpuRows = 0;
+    for (std::size_t at = one.find("| cpu |"); at != std::string::npos; at = one.find("| cpu |", at + 1)) ++cpuRows;
+    EXPECT_EQ(count("| cpu |"), cpuRows) << "the cpu rows of the second file are the first's again";
+}
+
 TEST(Plot, NamesTheFileAndLineOfBadInput) {
     const test::TemporaryDirectory directory;
     const std::string csv = test::readText(results);
