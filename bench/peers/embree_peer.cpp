@@ -283,7 +283,7 @@ EmbreePeer::EmbreePeer(const EmbreeOptions& options)
     if (!s.device) throw RuntimeError("Embree: rtcNewDevice(\"" + config + "\") failed");
     const auto native = [&](RTCDeviceProperty p) { return rtcGetDeviceProperty(s.device, p) != 0; };
     // 8 where Embree runs 8 natively, AVX-512 included: measured on AVX-512, 16-wide packets
-    // traced 3 to 15 % slower than 8-wide ones (docs/performance.md).
+    // traced 1 to 9 % slower than 8-wide ones (docs/performance.md).
     int& width = s.options.packetWidth;
     if (width == 0) width = native(RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) ? 8 : 4;
     if (width != 4 && width != 8 && width != 16)
