@@ -207,15 +207,12 @@ void tracePacket(const FloatScene& f, RTCScene scene, const EmbreeOptions& o, co
                 shadows.set(i, point[i], (1.0f / distance) * toLight, nearT, distance);
             }
             if (!shadows.any()) continue;
-            // The directions before the query: Embree may leave a lane's ray as it was, but
-            // says nothing of it.
-            glm::vec3 lightDir[K];
-            for (int i = 0; i < K; ++i)
-                lightDir[i] = {shadows.rayHit.ray.dir_x[i], shadows.rayHit.ray.dir_y[i], shadows.rayHit.ray.dir_z[i]};
             query<K>(scene, shadows, packet, level == 0, true);
             for (int i = 0; i < K; ++i) {
                 if (!shadows.valid[i] || shadows.blocked(i)) continue;
-                const float lambert = glm::dot(lightDir[i], normal[i]) * coef[i];
+                const RTCRayNt<K>& ray = shadows.rayHit.ray;  // an occlusion query sets only tfar
+                const glm::vec3 lightDir(ray.dir_x[i], ray.dir_y[i], ray.dir_z[i]);
+                const float lambert = glm::dot(lightDir, normal[i]) * coef[i];
                 colour[i] += lambert * f.lightColours[light] * f.diffuse[f.materialOf[rays.rayHit.hit.primID[i]]];
             }
         }
