@@ -9,6 +9,7 @@
 #include "base/timer.h"
 #include "vulkan/buffer.h"
 #include "vulkan/context.h"
+#include "vulkan/device_quirks.h"
 
 #include <CLI/CLI.hpp>
 #include <glm/vec4.hpp>
@@ -20,7 +21,6 @@
 
 #include "variantStorageSpv.spv.h"
 #include "variantStorageSpecSpv.spv.h"
-#include "variantLoopLimitSpv.spv.h"
 #include "variantStorageBroadcastSpv.spv.h"
 #include "variantTexelSpv.spv.h"
 #include "variantTexelSpecSpv.spv.h"
@@ -194,44 +194,6 @@ std::pair<double, std::uint64_t> measure(const Context& context, const Variant& 
     return {times[times.size() / 2], checksum};
 }
 
-// Two loops of `count` iterations in one invocation: what each really ran.
-std::pair<std::uint32_t, std::uint32_t> loopCounts(const Context& context, std::uint32_t count) {
-    Buffer counts(context, 8, MemoryUse::readback);
-    const vk::DescriptorSetLayoutBinding binding{.binding = 1,
-                                                 .descriptorType = vk::DescriptorType::eStorageBuffer,
-                                                 .descriptorCount = 1,
-                                                 .stageFlags = vk::ShaderStageFlagBits::eCompute};
-    const vk::raii::DescriptorSetLayout setLayout(
-        context.device, vk::DescriptorSetLayoutCreateInfo{.bindingCount = 1, .pBindings = &binding});
-    const vk::PushConstantRange range{.stageFlags = vk::ShaderStageFlagBits::eCompute, .size = 12};
-    const vk::raii::PipelineLayout layout(
-        context.device, vk::PipelineLayoutCreateInfo{.setLayoutCount = 1, .pSetLayouts = &*setLayout,
-                                                     .pushConstantRangeCount = 1, .pPushConstantRanges = &range});
-    const vk::raii::ShaderModule shader(
-        context.device, vk::ShaderModuleCreateInfo{.codeSize = sizeof variantLoopLimitSpv,
-                                                   .pCode = variantLoopLimitSpv});
-    const vk::raii::Pipeline pipeline(
-        context.device, nullptr,
-        vk::ComputePipelineCreateInfo{
-            .stage = {.stage = vk::ShaderStageFlagBits::eCompute, .module = *shader, .pName = "main"},
-            .layout = *layout});
-    const vk::DescriptorPoolSize size{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 1};
-    const vk::raii::DescriptorPool pool(
-        context.device,
-        vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
-                                     .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &size});
-    vk::raii::DescriptorSets sets(context.device, vk::DescriptorSetAllocateInfo{
-                                                      .descriptorPool = *pool, .descriptorSetCount = 1,
-                                                      .pSetLayouts = &*setLayout});
-    const vk::DescriptorBufferInfo info{.buffer = counts.handle(), .range = VK_WHOLE_SIZE};
-    context.device.updateDescriptorSets(
-        vk::WriteDescriptorSet{.dstSet = *sets[0], .dstBinding = 1, .descriptorCount = 1,
-                               .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &info},
-        {});
-    RecordedDispatch(context, pipeline, layout, sets[0], {0, 0, count}, {1, 1}).run();
-    const auto* result = static_cast<const std::uint32_t*>(counts.read());
-    return {result[0], result[1]};
-}
 
 int run(int argc, char** argv) {
     CLI::App app{"Times one brute-force sphere loop with the scene data in storage, uniform and "
@@ -251,9 +213,10 @@ int run(int argc, char** argv) {
     const Context context(ContextOptions{.device = device});
     std::cout << "device: " << context.info.name << " (" << context.info.driver << "), " << width
               << " x " << height << ", median of " << repeats << "\n\n";
-    const auto [first, second] = loopCounts(context, 40000);
-    std::printf("two loops of 40000 iterations in one invocation ran %u and %u times%s\n\n", first,
-                second, first + second < 80000 ? ": the device ends loops early" : "");
+    // The probe the GPU backend runs when it opens a device (host/vulkan/device_quirks.cpp).
+    const DeviceQuirks quirks = probeQuirks(context);
+    std::printf("loop limit: %s\n\n", quirks.loopLimit ? quirks.describe().c_str()
+                                                       : "none (probed: loops run to their end)");
     std::printf("%-40s %8s %12s %10s\n", "variant", "spheres", "median ms", "vs storage");
     for (const int count : counts) {
         if (count < 1 || std::size_t(count) > uniformSpheres)

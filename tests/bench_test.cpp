@@ -1,9 +1,14 @@
 // raytrace-bench (bench/) end to end: the real program on lavapipe, a CSV that bench/plot.py
 // can read, with plausible numbers and the errors the references must have.
+#include "image/compare.h"
+#include "peers.h"
+#include "scene/parse.h"
+#include "scene/random_scene.h"
 #include "support.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -58,7 +63,7 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
     for (const char* column :
          {"plan", "date", "commit", "host_cpu", "host_threads", "load_average", "group", "scene", "width", "height",
           "spheres", "lights", "peer", "device", "driver", "threads", "method", "accel", "reference_method",
-          "spp", "threshold", "runs", "median_ms", "min_ms", "max_ms", "wall_median_ms", "setup_ms",
+          "spp", "threshold", "runs", "median_ms", "min_ms", "max_ms", "wall_median_ms", "build_ms", "setup_ms",
           "pipeline_ms", "first_dispatch_ms", "primary_rays", "rays_per_pixel", "refined_pixels",
           "sphere_tests", "fma_per_s",
           "reference_spp", "num_bad_fraction", "num_max_step", "num_psnr_db", "bad_fraction",
@@ -70,7 +75,7 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
         peers.insert(row.at("peer"));
         EXPECT_EQ(row.at("plan"), "smoke");
         EXPECT_GT(number(row, "fma_per_s"), 1e8) << "any core does more than this";
-        const bool own = row.at("peer") == "tutorial" || row.at("peer") == "embree";
+        const bool own = row.at("peer") == "tutorial" || row.at("peer").starts_with("embree");
         EXPECT_EQ(row.at("method") == "own", own) << row.at("peer");
         EXPECT_EQ(row.at("accel") == "own", own) << row.at("peer");
         if (row.at("peer") == "tutorial") {
@@ -79,6 +84,12 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
                       number(row, "width") * number(row, "height") * number(row, "spheres"));
         } else {
             EXPECT_EQ(row.at("sphere_tests"), "") << row.at("peer") << " does not count them";
+        }
+        // Embree builds its BVH within each render and says how long apart from the trace.
+        if (row.at("peer").starts_with("embree")) {
+            EXPECT_GT(number(row, "build_ms"), 0) << row.at("peer");
+        } else {
+            EXPECT_EQ(row.at("build_ms"), "") << row.at("peer");
         }
         EXPECT_FALSE(row.at("commit").empty());
         EXPECT_FALSE(row.at("device").empty());
@@ -178,6 +189,129 @@ TEST(BenchInput, RefusesAnUnknownPeerOrPlanAndWritesNothing) {
     EXPECT_NE(plan.err.find("unknown plan 'huge'"), std::string::npos) << plan.err;
     EXPECT_FALSE(std::filesystem::exists(directory / "results.csv"));
 }
+
+// A user's scene, small enough for the smoke plan: two spheres that see each other, one light.
+constexpr const char* userScene =
+    "Scene { Version.Major = 1; Version.Minor = 0; Image.Width = 40; Image.Height = 30;\n"
+    "        NumberOfMaterials = 1; NumberOfSpheres = 2; NumberOfLights = 1; }\n"
+    "Material0 { Diffuse = 1.0, 0.5, 0.2; Reflection = 0.5; }\n"
+    "Sphere0 { Center = 14.0, 15.0, 0.0; Size = 9.0; Material.Id = 0; }\n"
+    "Sphere1 { Center = 29.0, 15.0, 0.0; Size = 7.0; Material.Id = 0; }\n"
+    "Light0 { Position = 0.0, 0.0, -100.0; Intensity = 1.0, 1.0, 1.0; }\n";
+
+TEST(BenchInput, MeasuresTheUsersOwnScenesInsteadOfThePlans) {
+    const test::TemporaryDirectory directory;
+    test::writeText(directory / "mine.txt", userScene);
+    std::filesystem::create_directories(directory / "again");
+    test::writeText(directory / "again" / "mine.txt", userScene);
+    // The environment names a driver that is not there: --driver must be what the loader reads.
+    test::Process bench({RT_BENCH_EXE, "--plan", "smoke", "--validate", "--out", directory.path().string(),
+                         "--driver", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", "--scene",
+                         (directory / "mine.txt").string(), (directory / "again" / "mine.txt").string()},
+                        {{"VK_DRIVER_FILES", (directory / "no-such-driver.json").string()}});
+    const test::ProcessResult result = bench.wait();
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    std::vector<std::string> header;
+    const Table rows = readCsv(test::readText(directory / "results.csv"), header);
+    std::set<std::string> scenes, groups, peers;
+    for (const auto& row : rows) {
+        scenes.insert(row.at("scene"));
+        groups.insert(row.at("group"));
+        peers.insert(row.at("peer"));
+        EXPECT_EQ(row.at("width"), "40");
+        EXPECT_EQ(row.at("height"), "30");
+        EXPECT_EQ(row.at("spheres"), "2");
+        if (row.at("peer") == "gpu") {
+            EXPECT_NE(row.at("driver").find("Mesa"), std::string::npos) << row.at("driver");
+        }
+    }
+    EXPECT_EQ(scenes, (std::set<std::string>{"mine", "mine-2"})) << "the plan's own scenes are not measured";
+    EXPECT_EQ(groups, (std::set<std::string>{"reference", "accuracy", "threshold"}));
+    for (const std::string& peer : bench::defaultPeers()) EXPECT_TRUE(peers.contains(peer)) << peer;
+    for (const MethodInfo& method : allMethods()) {
+        const bool measured = std::any_of(rows.begin(), rows.end(), [&](const auto& row) {
+            return row.at("peer") == "gpu" && row.at("scene") == "mine-2" && row.at("method") == method.name;
+        });
+        EXPECT_TRUE(measured) << method.name;
+    }
+}
+
+TEST(BenchInput, RefusesABadSceneOrDriverFileAndWritesNothing) {
+    const test::TemporaryDirectory directory;
+    std::string bad = userScene;
+    bad.replace(bad.find("Size = 9.0"), 10, "Size = -9.0");
+    test::writeText(directory / "bad.txt", bad);
+    const auto scene = test::runProgram(RT_BENCH_EXE, {"--plan", "smoke", "--out", directory.path().string(),
+                                                       "--scene", (directory / "bad.txt").string()});
+    EXPECT_EQ(scene.exitCode, 2);
+    EXPECT_NE(scene.err.find("bad.txt:4: Sphere0: Size -9 is not a positive radius"), std::string::npos)
+        << scene.err;
+    const auto driver = test::runProgram(RT_BENCH_EXE, {"--plan", "smoke", "--out", directory.path().string(),
+                                                        "--driver", (directory / "none.json").string()});
+    EXPECT_EQ(driver.exitCode, 2);
+    EXPECT_NE(driver.err.find("none.json: --driver: no such Vulkan driver manifest"), std::string::npos)
+        << driver.err;
+    EXPECT_FALSE(std::filesystem::exists(directory / "results.csv"));
+}
+
+// The peers through their own interface, in this process.
+TEST(BenchPeers, TheTutorialPeerCountsItsSphereTests) {
+    // Two spheres, no light, no reflection: each pixel's one ray tests both spheres and stops.
+    Scene scene = randomScene({.seed = 4, .spheres = 2, .width = 40, .height = 30, .lights = 0});
+    for (Material& m : scene.materials) m.reflection = 0;
+    const bench::RenderRecord record = bench::peerNamed("tutorial").make({})->render(scene, {});
+    EXPECT_EQ(record.sphereTests, 40u * 30u * 2u);
+    EXPECT_EQ(record.primaryRays, 40u * 30u);
+    EXPECT_EQ(record.image.width, 40);
+    EXPECT_EQ(record.image.height, 30);
+}
+
+TEST(BenchPeers, TheProgramsBackendsAsPeersGiveTheirImagesAndCounts) {
+    const Scene scene = randomScene({.seed = 5, .spheres = 12, .width = 64, .height = 48});
+    const bench::RenderChoice choice{.method = Method::seed, .sampling = {.gridSize = 2}};
+    const bench::RenderRecord cpu = bench::peerNamed("cpu").make({.threads = 2})->render(scene, choice);
+    const bench::RenderRecord gpu = bench::peerNamed("gpu").make({.validation = true})->render(scene, choice);
+    EXPECT_EQ(cpu.primaryRays, 64u * 48u * 4u);
+    EXPECT_EQ(gpu.primaryRays, cpu.primaryRays);
+    EXPECT_EQ(cpu.sphereTests, 0u) << "the backends do not count them";
+    EXPECT_GE(gpu.wallMs, gpu.traceMs);
+    if (test::onHostCpu()) {
+        EXPECT_EQ(compareImages(gpu.image, cpu.image).differentPixels, 0u);
+    }
+}
+
+#ifdef RT_HAVE_EMBREE
+// The Embree peers trace the tutorial's algorithm. On the default scene they give its very
+// bytes (measured: 0 pixels differ). With many small spheres they differ where the tutorial's
+// own sphere test cancels (B * B - dist * dist + r * r at a distance of 1000): measured on
+// this 64-sphere scene, 694 pixels of 23 751 (2.9 %) differ, 83 (0.35 %) by more than a step,
+// and Embree is the one nearer the reference (100 bad pixels against the tutorial's 1717 at
+// 512 spheres, 640 x 480). The bound on bad pixels, 0.5 %, is the measured 0.35 % with room for
+// another ISA's rounding.
+TEST(BenchPeers, EmbreeRendersTheTutorialsImage) {
+    const Scene defaultScene = loadScene(RT_SOURCE_DIR "/scenes/codermind.txt");
+    const Scene dense = randomScene({.seed = 6, .spheres = 64, .width = 203, .height = 117});
+    const Image tutorialDefault = bench::peerNamed("tutorial").make({})->render(defaultScene, {}).image;
+    const Image tutorialDense = bench::peerNamed("tutorial").make({})->render(dense, {}).image;
+    const Image reference = bench::peerNamed("cpu").make({})->render(dense, {.method = Method::float64}).image;
+    const std::size_t tutorialBad = compareImages(tutorialDense, reference).badPixels;
+    for (const char* peer : {"embree", "embree-single"}) {
+        const std::unique_ptr<bench::Renderer> embree = bench::peerNamed(peer).make({.threads = 2});
+        EXPECT_EQ(compareImages(embree->render(defaultScene, {}).image, tutorialDefault).differentPixels, 0u) << peer;
+        const bench::RenderRecord record = embree->render(dense, {});
+        ASSERT_EQ(record.image.width, dense.width);
+        ASSERT_EQ(record.image.height, dense.height);
+        const ImageError error = compareImages(record.image, tutorialDense);
+        EXPECT_GT(error.differentPixels, 0u) << peer << ": the tutorial's cancellation shows here";
+        EXPECT_LE(error.badFraction, 0.005) << peer;
+        EXPECT_LT(compareImages(record.image, reference).badPixels, tutorialBad) << peer;
+        EXPECT_GT(record.buildMs, 0) << peer;
+        EXPECT_GT(record.traceMs, 0) << peer;
+        EXPECT_GE(record.wallMs, record.buildMs + record.traceMs) << peer;
+        EXPECT_EQ(record.primaryRays, std::uint64_t(dense.width) * std::uint64_t(dense.height)) << peer;
+    }
+}
+#endif
 
 }  // namespace
 }  // namespace rt

@@ -29,7 +29,6 @@ RenderReport& RenderReport::operator+=(const RenderReport& other) {
     traceMs += other.traceMs;
     primaryRays += other.primaryRays;
     refinedPixels += other.refinedPixels;
-    sphereTests += other.sphereTests;
     method = other.method;
     tally.pixels += other.tally.pixels;
     tally.uncertain += other.tally.uncertain;
