@@ -117,6 +117,7 @@ add_library(raytracer_vulkan OBJECT
   host/vulkan/validation.cpp
   host/vulkan/context.cpp
   host/vulkan/buffer.cpp
+  host/vulkan/device_errors.cpp
   host/vulkan/device_scene.cpp
   host/vulkan/dispatch_batch.cpp
   host/vulkan/timestamps.cpp

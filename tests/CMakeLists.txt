@@ -1,6 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+add_subdirectory(fault_layer)
+
 add_executable(raytrace_tests
   support.cpp
   accuracy_test.cpp
@@ -35,8 +37,9 @@ target_compile_definitions(raytrace_tests PRIVATE
   RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RT_RAYTRACE_EXE="$<TARGET_FILE:raytrace>"
   RT_HAS_PREVIEW=$<BOOL:${RT_PREVIEW}>
-  RT_BENCH_EXE="$<TARGET_FILE:raytrace-bench>")
-add_dependencies(raytrace_tests raytrace raytrace-bench)
+  RT_BENCH_EXE="$<TARGET_FILE:raytrace-bench>"
+  RT_FAULT_LAYER_DIR="${RT_FAULT_LAYER_DIR}")
+add_dependencies(raytrace_tests raytrace raytrace-bench VkLayer_rt_fault_injection)
 
 # Every test runs on real lavapipe, whatever else is installed.
 set(RT_TEST_ENVIRONMENT

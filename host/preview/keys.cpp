@@ -9,6 +9,7 @@ namespace {
 constexpr std::array bindings{
     KeyBinding{"M", U"mM", Action::cycleMethod, "next method"},
     KeyBinding{"B", U"bB", Action::switchBackend, "switch backend: GPU (Vulkan compute) / CPU"},
+    KeyBinding{"R", U"rR", Action::retryGpu, "after the GPU was lost: try it again"},
     KeyBinding{"+", U"+=", Action::moreSamples, "more samples per pixel: 1, adaptive, 4, 16 ... 1024"},
     KeyBinding{"-", U"-_", Action::fewerSamples, "fewer samples per pixel"},
     KeyBinding{"S", U"sS", Action::save, "save the image shown (the next free file name)"},

@@ -9,7 +9,7 @@
 
 namespace rt {
 
-enum class Action { cycleMethod, switchBackend, moreSamples, fewerSamples, save, help, quit };
+enum class Action { cycleMethod, switchBackend, retryGpu, moreSamples, fewerSamples, save, help, quit };
 
 struct KeyBinding {
     std::string_view keys;            // as the key list shows them

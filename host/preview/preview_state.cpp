@@ -76,6 +76,7 @@ bool PreviewState::changeSamples(int direction) {
 
 std::string PreviewState::title() const {
     std::string title = scenePath_.filename().string();
+    if (gpuLost_) title += " | GPU lost: B for the CPU, R to retry";
     if (!error_.empty()) title += " | error: " + error_;
     title += " | " + std::string(methodInfo(settings_.method).name);
     title += backend_ == BackendKind::gpu ? " | gpu" : " | cpu";

@@ -27,6 +27,9 @@ public:
     // + / -: the next sampling up or down 1, adaptive, 4, 16 ... 1024 samples per pixel.
     // False at either end.
     bool changeSamples(int direction);
+    // The GPU was lost (the window stays, with nothing new in it until B or R): the title says so.
+    void gpuLost(bool lost) { gpuLost_ = lost; }
+    bool gpuLost() const { return gpuLost_; }
     void rendering() { renderMs_.reset(); }
     void rendered(double milliseconds) { renderMs_ = milliseconds; }
 
@@ -36,7 +39,8 @@ public:
     BackendKind backend() const { return backend_; }
     const std::string& error() const { return error_; }
     // "codermind.txt | seed | gpu | 1 spp | 12.3 ms" ("adaptive" for its spp), with "error: ..." after the file name
-    // while the file on disk is broken, and "rendering" while a render runs.
+    // while the file on disk is broken, "GPU lost: B for the CPU, R to retry" after a lost
+    // device, and "rendering" while a render runs.
     std::string title() const;
 
 private:
@@ -46,6 +50,7 @@ private:
     BackendKind backend_;
     std::string error_;
     std::optional<double> renderMs_;
+    bool gpuLost_ = false;
 };
 
 }  // namespace rt

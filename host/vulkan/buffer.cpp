@@ -36,19 +36,13 @@ std::uint32_t chooseMemoryType(const Context& context, std::uint32_t allowed, Me
     throw RuntimeError("the device offers no host-visible memory for a buffer");
 }
 
+// Out of memory is a vk::SystemError, which the buffer's owner names (vulkan/device_errors.h).
 vk::raii::DeviceMemory allocate(const Context& context, vk::DeviceSize bytes,
                                 std::uint32_t memoryType) {
-    try {
-        return vk::raii::DeviceMemory(context.device, vk::MemoryAllocateInfo{
-                                                          .allocationSize = bytes,
-                                                          .memoryTypeIndex = memoryType,
-                                                      });
-    } catch (const vk::OutOfDeviceMemoryError&) {
-    } catch (const vk::OutOfHostMemoryError&) {
-    }
-    throw RuntimeError("out of memory: the device could not allocate " +
-                       std::to_string(bytes) + " bytes (" + std::to_string(bytes >> 20) +
-                       " MiB) for a buffer");
+    return vk::raii::DeviceMemory(context.device, vk::MemoryAllocateInfo{
+                                                      .allocationSize = bytes,
+                                                      .memoryTypeIndex = memoryType,
+                                                  });
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "layout.h"
 #include "scene/prepare.h"
 #include "vulkan/buffer.h"
+#include "vulkan/device_errors.h"
 #include "vulkan/trace_pipeline.h"
 
 #include <type_traits>
@@ -34,11 +35,14 @@ struct TexelBuffer {
 // image, however many bands and passes trace it.
 struct SceneTexels {
     template <class Real>
-    SceneTexels(const Context& context, const SceneBuffersOf<Real>& scene)
+    SceneTexels(const Context& context, const SceneBuffersOf<Real>& scene) try
         : spheres(context, scene.spheres, sceneFormat<Real>),
           materials(context, scene.materials, sceneFormat<Real>),
           lights(context, scene.lights, sceneFormat<Real>),
-          nodes(context, scene.nodes, vk::Format::eR32G32B32A32Sfloat) {}
+          nodes(context, scene.nodes, vk::Format::eR32G32B32A32Sfloat) {
+    } catch (const vk::SystemError& error) {
+        throwDeviceError("allocating the scene's buffers on the GPU", error);
+    }
 
     TexelBuffer spheres, materials, lights, nodes;
 
@@ -53,9 +57,10 @@ private:
 struct DeviceScene {
     // `items`: the most one dispatch draws, pixels of a tile or entries of a pixel list;
     // `sums`: whether its items take more than one sample; `list`: whether it reads a list.
+    // A Vulkan failure is a DeviceError that fewer rows may avoid (band_render.cpp retries).
     template <class Real>
     DeviceScene(const Context& context, const TracePipeline& pipeline, const SceneTexels& texels,
-                const SceneBuffersOf<Real>&, std::size_t items, bool sums, bool list)
+                const SceneBuffersOf<Real>&, std::size_t items, bool sums, bool list) try
         : texels(texels),
           pixels(context, vk::DeviceSize(items) * 4, MemoryUse::readback),
           pixelList(context, vk::DeviceSize(list ? items : 1) * 4, MemoryUse::upload),
@@ -65,6 +70,8 @@ struct DeviceScene {
           pool(createPool(context)),
           set(allocateSet(context, pool, pipeline)) {
         bind(context);
+    } catch (const vk::SystemError& error) {
+        throwDeviceError("allocating a band's buffers on the GPU", error, true);
     }
 
     const SceneTexels& texels;

@@ -2,6 +2,7 @@
 
 #include "base/errors.h"
 #include "base/timer.h"
+#include "vulkan/device_errors.h"
 
 namespace rt::vulkan {
 
@@ -73,10 +74,12 @@ void DispatchBatch::submit(RenderReport& report) {
     boundPipeline_ = nullptr;
     items_ = 0;
     const Timer wallTimer;
-    context_.queue.submit(
-        vk::SubmitInfo{.commandBufferCount = 1, .pCommandBuffers = &*commandBuffer_}, *fence_);
-    if (context_.device.waitForFences(*fence_, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
-        throw RuntimeError("waiting for the GPU failed");
+    duringWork(context_, "running the render on the GPU", [&] {
+        context_.queue.submit(
+            vk::SubmitInfo{.commandBufferCount = 1, .pCommandBuffers = &*commandBuffer_}, *fence_);
+        if (context_.device.waitForFences(*fence_, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+            throw RuntimeError("waiting for the GPU failed");
+    });
     context_.device.resetFences(*fence_);
     report.traceMs += timestamps_.available() ? timestamps_.milliseconds() : wallTimer.milliseconds();
     const auto* counted = static_cast<const gpu::GpuCounters*>(scene.counters.read());

@@ -2,6 +2,7 @@
 
 #include "base/errors.h"
 #include "preview/letterbox.h"
+#include "vulkan/device_errors.h"
 #include "vulkan/gpu_backend.h"
 #include "vulkan/image_barrier.h"
 #include "vulkan/shown_image.h"
@@ -42,21 +43,29 @@ public:
     }
 
     // The presentation engine may still hold a semaphore or an image: let it finish before
-    // the members go.
-    ~WindowPresenter() override { context_->device.waitIdle(); }
+    // the members go (a lost device has nothing left to finish).
+    ~WindowPresenter() override { settle(*context_); }
 
     std::unique_ptr<Backend> makeGpuBackend() override { return rt::makeGpuBackend(context_); }
 
     void show(const Image& image) override {
-        if (!shown_ || shown_->width() != image.width || shown_->height() != image.height) {
-            context_->device.waitIdle();
-            shown_.reset();
-            shown_.emplace(*context_, image.width, image.height);
-        }
-        shown_->write(image);
+        duringWork(*context_, "allocating the preview's image on the GPU", [&] {
+            if (!shown_ || shown_->width() != image.width || shown_->height() != image.height) {
+                context_->device.waitIdle();
+                shown_.reset();
+                shown_.emplace(*context_, image.width, image.height);
+            }
+            shown_->write(image);
+        });
     }
 
     Frame present(int framebufferWidth, int framebufferHeight) override {
+        return duringWork(*context_, "presenting the preview",
+                          [&] { return presentFrame(framebufferWidth, framebufferHeight); });
+    }
+
+private:
+    Frame presentFrame(int framebufferWidth, int framebufferHeight) {
         if (!shown_ || framebufferWidth <= 0 || framebufferHeight <= 0) return Frame::hidden;
         const vk::Extent2D extent = swapchainExtent(
             *context_, {std::uint32_t(framebufferWidth), std::uint32_t(framebufferHeight)});
@@ -106,7 +115,6 @@ public:
         return frame;
     }
 
-private:
     void remake(vk::Extent2D extent) {
         context_->device.waitIdle();  // nothing may use the old swapchain's images or semaphores
         std::optional<Swapchain> old = std::move(swapchain_);

@@ -1,6 +1,7 @@
 #include "vulkan/trace_pipeline.h"
 
 #include "layout.h"
+#include "vulkan/device_errors.h"
 
 #include <array>
 #include <cstddef>
@@ -81,10 +82,13 @@ vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::Pipeli
 }  // namespace
 
 TracePipeline::TracePipeline(const Context& context, const vk::raii::PipelineCache& cache,
-                             std::span<const std::uint32_t> spirv, SceneCounts counts)
+                             std::span<const std::uint32_t> spirv, SceneCounts counts) try
     : setLayout(createSetLayout(context)),
       layout(createLayout(context, setLayout)),
       shader(createShader(context, spirv)),
-      pipeline(createPipeline(context, cache, layout, shader, counts)) {}
+      pipeline(createPipeline(context, cache, layout, shader, counts)) {
+} catch (const vk::SystemError& error) {
+    throwDeviceError("compiling the trace kernel", error);
+}
 
 }  // namespace rt::vulkan

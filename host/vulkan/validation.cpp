@@ -29,6 +29,11 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT 
     if (data->pMessageIdName &&
         std::ranges::find(justified, std::string_view(data->pMessageIdName)) != justified.end())
         return VK_FALSE;
+    // The loader, not the validation layer, says so of layers the user enabled through
+    // VK_INSTANCE_LAYERS (the fault-injection layer of the tests, docs/reliability.md): a
+    // choice made on purpose, not a fault of this program's.
+    if (std::string_view(data->pMessage).starts_with("env var 'VK_INSTANCE_LAYERS' defined and adding layers"))
+        return VK_FALSE;
     const char* level =
         severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning";
     std::string message = std::string("vulkan validation ") + level + ": " + data->pMessage;
