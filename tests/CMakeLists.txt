@@ -15,6 +15,7 @@ add_executable(raytrace_tests
   cli_test.cpp
   cli_bands_test.cpp
   cli_faults_test.cpp
+  fault_injection_test.cpp
   file_watcher_test.cpp
   keys_test.cpp
   letterbox_test.cpp
@@ -45,7 +46,15 @@ add_dependencies(raytrace_tests raytrace raytrace-bench VkLayer_rt_fault_injecti
 set(RT_TEST_ENVIRONMENT
   VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json)
 gtest_discover_tests(raytrace_tests
+  TEST_FILTER "-*FaultInjection*"
   PROPERTIES ENVIRONMENT "${RT_TEST_ENVIRONMENT}"
+  DISCOVERY_TIMEOUT 30)
+# The sweep of injected device faults (fault_injection_test.cpp): a few hundred short runs of
+# raytrace, labelled so that they can be run alone (ctest -L fault_injection); the presets
+# run them with everything else.
+gtest_discover_tests(raytrace_tests
+  TEST_FILTER "*FaultInjection*"
+  PROPERTIES ENVIRONMENT "${RT_TEST_ENVIRONMENT}" LABELS fault_injection
   DISCOVERY_TIMEOUT 30)
 
 if(RT_FUZZ_TEST)

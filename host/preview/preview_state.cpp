@@ -86,7 +86,7 @@ std::string PreviewState::title() const {
         char milliseconds[32];
         std::snprintf(milliseconds, sizeof milliseconds, " | %.1f ms", *renderMs_);
         title += milliseconds;
-    } else {
+    } else if (!gpuLost_) {
         title += " | rendering";
     }
     return title;

@@ -1,0 +1,279 @@
+// The device failing under the program, for real: the fault-injection layer
+// (tests/fault_layer/) fails the Nth call of a Vulkan function with a chosen result. A run in
+// counting mode first learns how many calls of each function a render makes; then every one of
+// those calls is failed, with each result the spec lets that function return, on the headless
+// path with two kernels (seed; auto, which traces with the robust kernel) and in the preview.
+// Each run must end in one of two ways (docs/reliability.md):
+// - exit 1, one line on stderr naming the operation and what to do, no output and no
+//   temporary file, no validation message (the runs pass --validate) and, in the asan build,
+//   no leak (LeakSanitizer would print and change the exit code);
+// - where the memory for a band's buffers ran out: the band rendered again in smaller bands,
+//   exit 0, the very bytes of a render without the fault, and --stats saying so.
+#include "support.h"
+#include "xvfb.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
+namespace rt {
+namespace {
+
+// 32 x 32 pixels: every run is short, and the sweep is a few hundred of them.
+std::string smallScene() {
+    std::string text = test::readText(test::sourceDirectory() / "scenes/codermind.txt");
+    for (const auto& [from, to] : {std::pair{"Image.Width = 640", "Image.Width = 32"},
+                                   std::pair{"Image.Height = 480", "Image.Height = 32"}})
+        text.replace(text.find(from), std::string_view(from).size(), to);
+    return text;
+}
+
+// The results each function may return by the Vulkan spec, two a function.
+const std::map<std::string, std::vector<std::string>> fittingResults{
+    {"vkAllocateMemory", {"VK_ERROR_OUT_OF_DEVICE_MEMORY", "VK_ERROR_OUT_OF_HOST_MEMORY"}},
+    {"vkCreateBuffer", {"VK_ERROR_OUT_OF_DEVICE_MEMORY", "VK_ERROR_OUT_OF_HOST_MEMORY"}},
+    {"vkMapMemory", {"VK_ERROR_MEMORY_MAP_FAILED", "VK_ERROR_OUT_OF_HOST_MEMORY"}},
+    {"vkCreateComputePipelines", {"VK_ERROR_OUT_OF_DEVICE_MEMORY", "VK_ERROR_OUT_OF_HOST_MEMORY"}},
+    {"vkCreateDescriptorPool", {"VK_ERROR_OUT_OF_DEVICE_MEMORY", "VK_ERROR_FRAGMENTATION"}},
+    {"vkAllocateDescriptorSets", {"VK_ERROR_OUT_OF_POOL_MEMORY", "VK_ERROR_FRAGMENTED_POOL"}},
+    {"vkQueueSubmit", {"VK_ERROR_DEVICE_LOST", "VK_ERROR_OUT_OF_DEVICE_MEMORY"}},
+    {"vkWaitForFences", {"VK_ERROR_DEVICE_LOST", "VK_ERROR_OUT_OF_HOST_MEMORY"}},
+    {"vkCreateSwapchainKHR", {"VK_ERROR_SURFACE_LOST_KHR", "VK_ERROR_OUT_OF_DEVICE_MEMORY"}},
+    {"vkAcquireNextImageKHR", {"VK_ERROR_DEVICE_LOST", "VK_ERROR_SURFACE_LOST_KHR"}},
+    {"vkQueuePresentKHR", {"VK_ERROR_DEVICE_LOST", "VK_ERROR_OUT_OF_HOST_MEMORY"}},
+};
+
+bool outOfMemory(const std::string& result) {
+    return result.find("OUT_OF") != std::string::npos || result.find("FRAGMENT") != std::string::npos;
+}
+
+// The calls that make a band's buffers and descriptor set (host/vulkan/device_scene.h): out of
+// memory there, smaller bands are tried.
+bool makesBandBuffers(const std::string& function) {
+    return function != "vkCreateComputePipelines" && function != "vkQueueSubmit" &&
+           function != "vkWaitForFences";
+}
+
+// The operation the message names, after "while".
+std::string operationOf(const std::string& function) {
+    if (function == "vkCreateComputePipelines") return "while compiling the trace kernel: ";
+    if (function == "vkQueueSubmit" || function == "vkWaitForFences")
+        return "while running the render on the GPU: ";
+    return "while allocating a band's buffers on the GPU";
+}
+
+struct Layer {
+    test::TemporaryDirectory directory;
+    // The layer on, counting into a file here, failing `rule` if there is one; the pipeline
+    // cache in a folder of its own.
+    test::Environment environment(const std::string& rule = "") const {
+        test::Environment environment{{"VK_ADD_LAYER_PATH", RT_FAULT_LAYER_DIR},
+                                      {"VK_INSTANCE_LAYERS", "VK_LAYER_RT_fault_injection"},
+                                      {"RT_FAULT_COUNT", (directory / "counts.txt").string()},
+                                      {"XDG_CACHE_HOME", (directory / "cache").string()}};
+        if (!rule.empty()) environment["RT_FAULT"] = rule;
+        return environment;
+    }
+    // The count file: "vkQueueSubmit 1" a function, then "injected vkQueueSubmit 1 RESULT" a fault.
+    std::map<std::string, int> counts() const {
+        std::istringstream in(test::readText(directory / "counts.txt"));
+        std::map<std::string, int> counted;
+        std::string word, function;
+        int calls = 0;
+        while (in >> word)
+            if (word == "injected") {
+                std::string result;
+                in >> function >> calls >> result;
+                ++counted["injected " + function + " " + std::to_string(calls) + " " + result];
+            } else if (in >> calls) {
+                counted[word] = calls;
+            }
+        return counted;
+    }
+};
+
+std::vector<std::string> linesOf(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+std::vector<std::string> filesIn(const std::filesystem::path& directory) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(directory))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+// A failed run: exit 1, one line naming the operation (and, through `advice`, what to do),
+// nothing left beside the scene file.
+void expectOneMessage(const test::ProcessResult& result, const std::string& what,
+                      const std::string& operation, const std::string& advice,
+                      const std::filesystem::path& folder) {
+    EXPECT_EQ(result.exitCode, 1) << what << ": " << result.err;
+    EXPECT_FALSE(result.signalled) << what;
+    const std::vector<std::string> lines = linesOf(result.err);
+    ASSERT_EQ(lines.size(), 1u) << what << ": " << result.err;
+    EXPECT_TRUE(lines[0].starts_with("raytrace: ")) << what << ": " << lines[0];
+    EXPECT_NE(lines[0].find(operation), std::string::npos) << what << ": " << lines[0];
+    EXPECT_NE(lines[0].find(advice), std::string::npos) << what << ": " << lines[0];
+    EXPECT_EQ(filesIn(folder), std::vector<std::string>{"scene.txt"}) << what;
+}
+
+struct HeadlessCase {
+    std::string method;
+    std::string function;
+};
+
+void PrintTo(const HeadlessCase& c, std::ostream* out) { *out << c.method << ", " << c.function; }
+
+class FaultInjectionHeadless : public testing::TestWithParam<HeadlessCase> {};
+
+TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
+    const auto& [method, function] = GetParam();
+    const Layer layer;
+    const test::TemporaryDirectory reference;
+    test::writeText(reference / "scene.txt", smallScene());
+    const std::vector<std::string> options{"--validate", "--stats", "--method", method};
+    const auto run = [&](const std::filesystem::path& folder, const std::string& rule) {
+        std::vector<std::string> arguments{(folder / "scene.txt").string(), (folder / "out.tga").string()};
+        arguments.insert(arguments.end(), options.begin(), options.end());
+        return test::runRaytrace(arguments, layer.environment(rule));
+    };
+    const test::ProcessResult counting = run(reference.path(), "");
+    ASSERT_EQ(counting.exitCode, 0) << counting.err;
+    ASSERT_EQ(counting.err, "");
+    const std::string expected = test::readText(reference / "out.tga");
+    const int calls = layer.counts()[function];
+    ASSERT_GT(calls, 0) << function << " is never called by a render";
+
+    int recovered = 0, failed = 0;
+    for (const std::string& result : fittingResults.at(function))
+        for (int n = 1; n <= calls; ++n) {
+            const std::string rule = function + ":" + std::to_string(n) + ":" + result;
+            const test::TemporaryDirectory folder;
+            test::writeText(folder / "scene.txt", smallScene());
+            const test::ProcessResult faulted = run(folder.path(), rule);
+            EXPECT_EQ(layer.counts()["injected " + function + " " + std::to_string(n) + " " + result], 1)
+                << rule << ": the layer did not fail that call";
+            if (outOfMemory(result) && makesBandBuffers(function)) {
+                ++recovered;
+                EXPECT_EQ(faulted.exitCode, 0) << rule << ": " << faulted.err;
+                EXPECT_EQ(faulted.err, "") << rule;
+                EXPECT_NE(faulted.out.find("the device ran out of memory for a band of 32 rows: "
+                                           "rendered on in bands of 16"),
+                          std::string::npos) << rule << ": " << faulted.out;
+                EXPECT_TRUE(test::readText(folder / "out.tga") == expected) << rule << ": other bytes";
+            } else {
+                ++failed;
+                expectOneMessage(faulted, rule, operationOf(function), "--backend cpu", folder.path());
+            }
+        }
+    // Memory that stays short: every band size fails, down to the smallest tried.
+    if (makesBandBuffers(function))
+        for (const std::string& result : fittingResults.at(function)) {
+            if (!outOfMemory(result)) continue;
+            const std::string rule = function + ":1+:" + result;
+            const test::TemporaryDirectory folder;
+            test::writeText(folder / "scene.txt", smallScene());
+            expectOneMessage(run(folder.path(), rule), rule,
+                             "allocating a band's buffers on the GPU, also in bands of 2 rows",
+                             "--backend cpu", folder.path());
+        }
+    std::cout << method << ", " << function << ": " << calls << " calls, "
+              << recovered + failed << " faults injected: " << recovered
+              << " rendered in smaller bands, " << failed << " failed with one message\n";
+}
+
+std::vector<HeadlessCase> headlessCases() {
+    std::vector<HeadlessCase> cases;
+    for (const char* method : {"seed", "auto"})
+        for (const char* function :
+             {"vkAllocateMemory", "vkCreateBuffer", "vkMapMemory", "vkCreateComputePipelines",
+              "vkCreateDescriptorPool", "vkAllocateDescriptorSets", "vkQueueSubmit", "vkWaitForFences"})
+            cases.push_back({method, function});
+    return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Calls, FaultInjectionHeadless, testing::ValuesIn(headlessCases()),
+                         [](const auto& info) { return info.param.method + "_" + info.param.function; });
+
+#if RT_HAS_PREVIEW
+
+// The preview's own calls: the swapchain's creation, each frame's acquire and present.
+class FaultInjectionPreview : public testing::TestWithParam<std::string> {};
+
+TEST_P(FaultInjectionPreview, EveryCallFailedEndsInOneMessage) {
+    const std::string function = GetParam();
+    const test::Xvfb x;
+    const Layer layer;
+    const test::TemporaryDirectory folder;
+    test::writeText(folder / "scene.txt", smallScene());
+    const auto run = [&](const std::string& rule) {
+        test::Environment environment = layer.environment(rule);
+        environment.merge(x.environment());
+        return test::runRaytrace({(folder / "scene.txt").string(), "--preview", "--frames", "2",
+                                  "--validate"},
+                                 environment);
+    };
+    const test::ProcessResult counting = run("");
+    ASSERT_EQ(counting.exitCode, 0) << counting.err;
+    ASSERT_EQ(counting.err, "");
+    const int calls = layer.counts()[function];
+    ASSERT_GT(calls, 0) << function << " is never called by the preview";
+    for (const std::string& result : fittingResults.at(function))
+        for (int n = 1; n <= calls; ++n) {
+            const std::string rule = function + ":" + std::to_string(n) + ":" + result;
+            // --frames: no one to press a key, so a lost device fails the run too.
+            expectOneMessage(run(rule), rule, "while presenting the preview: ", "--backend cpu",
+                             folder.path());
+            EXPECT_EQ(layer.counts()["injected " + function + " " + std::to_string(n) + " " + result], 1)
+                << rule;
+        }
+    std::cout << "preview, " << function << ": " << calls << " calls, "
+              << calls * fittingResults.at(function).size() << " faults injected, each one message\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Calls, FaultInjectionPreview,
+                         testing::Values("vkCreateSwapchainKHR", "vkAcquireNextImageKHR",
+                                         "vkQueuePresentKHR"));
+
+// A lost GPU in a preview someone is looking at: the window stays and says so, B renders on
+// the CPU (presenting through a new device), and the preview quits cleanly with one message.
+TEST(FaultInjectionPreviewLost, TheWindowStaysAndBRendersOnTheCpu) {
+    const test::Xvfb x;
+    const Layer layer;
+    const test::TemporaryDirectory folder;
+    test::writeText(folder / "scene.txt", smallScene());
+    test::Environment environment = layer.environment("vkQueuePresentKHR:1:VK_ERROR_DEVICE_LOST");
+    environment.merge(x.environment());
+    test::Process preview(test::raytraceCommand({(folder / "scene.txt").string(), "--preview", "--validate"}),
+                          environment);
+    std::optional<test::XWindow> window;
+    ASSERT_TRUE(test::waitUntil([&] { return (window = test::XWindow::find(x)) || !preview.running(); }));
+    ASSERT_TRUE(window) << preview.err();
+    const auto titleHas = [&](const std::string& text) {
+        return test::waitUntil([&] { return window->title().find(text) != std::string::npos; });
+    };
+    EXPECT_TRUE(titleHas("| GPU lost: B for the CPU, R to retry |")) << window->title();
+    window->key("b");
+    EXPECT_TRUE(titleHas(" | cpu | 1 spp | ")) << window->title();
+    EXPECT_EQ(window->title().find("GPU lost"), std::string::npos) << window->title();
+    window->press("q");
+    ASSERT_TRUE(test::waitUntil([&] { return !preview.running(); }));
+    const test::ProcessResult result = preview.wait();
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    const std::vector<std::string> lines = linesOf(result.err);
+    ASSERT_EQ(lines.size(), 1u) << result.err;
+    EXPECT_EQ(lines[0], "raytrace: the GPU was lost (VK_ERROR_DEVICE_LOST) while presenting the "
+                        "preview: the window stays; B renders on the CPU, R tries the GPU again");
+}
+
+#endif
+
+}  // namespace
+}  // namespace rt
