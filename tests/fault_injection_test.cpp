@@ -9,6 +9,7 @@
 //   no leak (LeakSanitizer would print and change the exit code);
 // - where the memory for a band's buffers ran out: the band rendered again in smaller bands,
 //   exit 0, the very bytes of a render without the fault, and --stats saying so.
+#include "scene/parse.h"
 #include "support.h"
 #include "xvfb.h"
 
@@ -151,7 +152,7 @@ TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
     const int calls = layer.counts()[function];
     ASSERT_GT(calls, 0) << function << " is never called by a render";
 
-    int recovered = 0, failed = 0;
+    int recovered = 0, failed = 0, persistent = 0;
     for (const std::string& result : fittingResults.at(function))
         for (int n = 1; n <= calls; ++n) {
             const std::string rule = function + ":" + std::to_string(n) + ":" + result;
@@ -177,6 +178,7 @@ TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
     if (makesBandBuffers(function))
         for (const std::string& result : fittingResults.at(function)) {
             if (!outOfMemory(result)) continue;
+            ++persistent;
             const std::string rule = function + ":1+:" + result;
             const test::TemporaryDirectory folder;
             test::writeText(folder / "scene.txt", smallScene());
@@ -186,7 +188,8 @@ TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
         }
     std::cout << method << ", " << function << ": " << calls << " calls, "
               << recovered + failed << " faults injected: " << recovered
-              << " rendered in smaller bands, " << failed << " failed with one message\n";
+              << " rendered in smaller bands, " << failed << " failed with one message; "
+              << persistent << " runs short of memory from the first call on: one message\n";
 }
 
 std::vector<HeadlessCase> headlessCases() {
@@ -242,13 +245,18 @@ INSTANTIATE_TEST_SUITE_P(Calls, FaultInjectionPreview,
                          testing::Values("vkCreateSwapchainKHR", "vkAcquireNextImageKHR",
                                          "vkQueuePresentKHR"));
 
-// A lost GPU in a preview someone is looking at: the window stays and says so, B renders on
-// the CPU (presenting through a new device), and the preview quits cleanly with one message.
-TEST(FaultInjectionPreviewLost, TheWindowStaysAndBRendersOnTheCpu) {
+// A lost GPU in a preview someone is looking at: the window stays and says so; B renders on
+// the CPU and R on the GPU again, each on a new device (the window presents through one), and
+// the window then holds the render's bytes. The preview quits cleanly, with one message.
+class FaultInjectionPreviewLost : public testing::TestWithParam<std::string> {};
+
+TEST_P(FaultInjectionPreviewLost, TheWindowStaysAndBOrRRendersAgain) {
+    const std::string key = GetParam();
     const test::Xvfb x;
     const Layer layer;
     const test::TemporaryDirectory folder;
     test::writeText(folder / "scene.txt", smallScene());
+    const Image expected = test::render(test::gpu(), loadScene(folder / "scene.txt"), Method::automatic);
     test::Environment environment = layer.environment("vkQueuePresentKHR:1:VK_ERROR_DEVICE_LOST");
     environment.merge(x.environment());
     test::Process preview(test::raytraceCommand({(folder / "scene.txt").string(), "--preview", "--validate"}),
@@ -256,13 +264,17 @@ TEST(FaultInjectionPreviewLost, TheWindowStaysAndBRendersOnTheCpu) {
     std::optional<test::XWindow> window;
     ASSERT_TRUE(test::waitUntil([&] { return (window = test::XWindow::find(x)) || !preview.running(); }));
     ASSERT_TRUE(window) << preview.err();
-    const auto titleHas = [&](const std::string& text) {
-        return test::waitUntil([&] { return window->title().find(text) != std::string::npos; });
-    };
-    EXPECT_TRUE(titleHas("| GPU lost: B for the CPU, R to retry |")) << window->title();
-    window->key("b");
-    EXPECT_TRUE(titleHas(" | cpu | 1 spp | ")) << window->title();
-    EXPECT_EQ(window->title().find("GPU lost"), std::string::npos) << window->title();
+    EXPECT_TRUE(test::waitUntil([&] {
+        return window->title().starts_with("scene.txt | GPU lost: B for the CPU, R to retry | auto | gpu | 1 spp");
+    })) << window->title();
+    window->key(key);
+    const std::string after = key == "b" ? "scene.txt | auto | cpu | 1 spp | " : "scene.txt | auto | gpu | 1 spp | ";
+    EXPECT_TRUE(test::waitUntil([&] {
+        const std::string title = window->title();
+        return title.starts_with(after) && title.ends_with(" ms");
+    })) << window->title();
+    EXPECT_TRUE(test::waitUntil([&] { return window->screenshot() == expected; }))
+        << "the window does not hold the render";
     window->press("q");
     ASSERT_TRUE(test::waitUntil([&] { return !preview.running(); }));
     const test::ProcessResult result = preview.wait();
@@ -271,7 +283,10 @@ TEST(FaultInjectionPreviewLost, TheWindowStaysAndBRendersOnTheCpu) {
     ASSERT_EQ(lines.size(), 1u) << result.err;
     EXPECT_EQ(lines[0], "raytrace: the GPU was lost (VK_ERROR_DEVICE_LOST) while presenting the "
                         "preview: the window stays; B renders on the CPU, R tries the GPU again");
+    EXPECT_EQ(layer.counts()["injected vkQueuePresentKHR 1 VK_ERROR_DEVICE_LOST"], 1);
 }
+
+INSTANTIATE_TEST_SUITE_P(Keys, FaultInjectionPreviewLost, testing::Values("b", "r"));
 
 #endif
 
