@@ -15,6 +15,7 @@ TEST(Keys, LettersInEitherCaseAndThePlusAndMinusCharacters) {
     EXPECT_EQ(actionForCharacter(U'm'), Action::cycleMethod);
     EXPECT_EQ(actionForCharacter(U'M'), Action::cycleMethod);
     EXPECT_EQ(actionForCharacter(U'b'), Action::switchBackend);
+    EXPECT_EQ(actionForCharacter(U'R'), Action::retryGpu);
     EXPECT_EQ(actionForCharacter(U'+'), Action::moreSamples);
     EXPECT_EQ(actionForCharacter(U'-'), Action::fewerSamples);
     EXPECT_EQ(actionForCharacter(U'S'), Action::save);
@@ -24,7 +25,7 @@ TEST(Keys, LettersInEitherCaseAndThePlusAndMinusCharacters) {
 }
 
 TEST(Keys, TheListNamesEveryActionOnce) {
-    for (const Action action : {Action::cycleMethod, Action::switchBackend, Action::moreSamples,
+    for (const Action action : {Action::cycleMethod, Action::switchBackend, Action::retryGpu, Action::moreSamples,
                                 Action::fewerSamples, Action::save, Action::help, Action::quit})
         EXPECT_EQ(std::ranges::count(keyBindings(), action, &KeyBinding::action), 1);
 }

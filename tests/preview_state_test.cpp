@@ -33,6 +33,16 @@ TEST_F(PreviewStateTest, TheTitleNamesSceneMethodBackendSamplesAndTime) {
     EXPECT_EQ(state.backend(), BackendKind::gpu);
 }
 
+TEST_F(PreviewStateTest, ALostGpuIsInTheTitleUntilTheWindowHasADeviceAgain) {
+    PreviewState state(path, {}, BackendKind::gpu);
+    state.rendering();
+    state.gpuLost(true);
+    EXPECT_TRUE(state.gpuLost());
+    EXPECT_EQ(state.title(), "tiny.txt | GPU lost: B for the CPU, R to retry | seed | gpu | 1 spp");
+    state.gpuLost(false);
+    EXPECT_EQ(state.title(), "tiny.txt | seed | gpu | 1 spp | rendering");
+}
+
 TEST_F(PreviewStateTest, ABrokenFileKeepsTheLastGoodSceneAndTheTitleSaysWhy) {
     PreviewState state(path, {}, BackendKind::gpu);
     state.rendered(1);
