@@ -95,6 +95,14 @@ struct Layer {
     }
 };
 
+// A folder holding the small scene, where a run writes its output.
+struct SceneFolder {
+    SceneFolder() { test::writeText(scene(), smallScene()); }
+    std::filesystem::path scene() const { return directory / "scene.txt"; }
+    const std::filesystem::path& path() const { return directory.path(); }
+    test::TemporaryDirectory directory;
+};
+
 std::vector<std::string> linesOf(const std::string& text) {
     std::vector<std::string> lines;
     std::istringstream in(text);
@@ -137,8 +145,7 @@ class FaultInjectionHeadless : public testing::TestWithParam<HeadlessCase> {};
 TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
     const auto& [method, function] = GetParam();
     const Layer layer;
-    const test::TemporaryDirectory reference;
-    test::writeText(reference / "scene.txt", smallScene());
+    const SceneFolder reference;
     const std::vector<std::string> options{"--validate", "--stats", "--method", method};
     const auto run = [&](const std::filesystem::path& folder, const std::string& rule) {
         std::vector<std::string> arguments{(folder / "scene.txt").string(), (folder / "out.tga").string()};
@@ -148,7 +155,7 @@ TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
     const test::ProcessResult counting = run(reference.path(), "");
     ASSERT_EQ(counting.exitCode, 0) << counting.err;
     ASSERT_EQ(counting.err, "");
-    const std::string expected = test::readText(reference / "out.tga");
+    const std::string expected = test::readText(reference.path() / "out.tga");
     const int calls = layer.counts()[function];
     ASSERT_GT(calls, 0) << function << " is never called by a render";
 
@@ -156,8 +163,7 @@ TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
     for (const std::string& result : fittingResults.at(function))
         for (int n = 1; n <= calls; ++n) {
             const std::string rule = function + ":" + std::to_string(n) + ":" + result;
-            const test::TemporaryDirectory folder;
-            test::writeText(folder / "scene.txt", smallScene());
+            const SceneFolder folder;
             const test::ProcessResult faulted = run(folder.path(), rule);
             EXPECT_EQ(layer.counts()["injected " + function + " " + std::to_string(n) + " " + result], 1)
                 << rule << ": the layer did not fail that call";
@@ -168,7 +174,7 @@ TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
                 EXPECT_NE(faulted.out.find("the device ran out of memory for a band of 32 rows: "
                                            "rendered on in bands of 16"),
                           std::string::npos) << rule << ": " << faulted.out;
-                EXPECT_TRUE(test::readText(folder / "out.tga") == expected) << rule << ": other bytes";
+                EXPECT_TRUE(test::readText(folder.path() / "out.tga") == expected) << rule << ": other bytes";
             } else {
                 ++failed;
                 expectOneMessage(faulted, rule, operationOf(function), "--backend cpu", folder.path());
@@ -180,8 +186,7 @@ TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
             if (!outOfMemory(result)) continue;
             ++persistent;
             const std::string rule = function + ":1+:" + result;
-            const test::TemporaryDirectory folder;
-            test::writeText(folder / "scene.txt", smallScene());
+            const SceneFolder folder;
             expectOneMessage(run(folder.path(), rule), rule,
                              "allocating a band's buffers on the GPU, also in bands of 2 rows",
                              "--backend cpu", folder.path());
@@ -207,21 +212,29 @@ INSTANTIATE_TEST_SUITE_P(Calls, FaultInjectionHeadless, testing::ValuesIn(headle
 
 #if RT_HAS_PREVIEW
 
+// An X server, the layer and the small scene: what a preview under faults runs on.
+struct PreviewRun {
+    test::Environment environment(const std::string& rule) const {
+        test::Environment environment = layer.environment(rule);
+        environment.merge(x.environment());
+        return environment;
+    }
+    const test::Xvfb x;
+    const Layer layer;
+    const SceneFolder folder;
+};
+
 // The preview's own calls: the swapchain's creation, each frame's acquire and present.
 class FaultInjectionPreview : public testing::TestWithParam<std::string> {};
 
 TEST_P(FaultInjectionPreview, EveryCallFailedEndsInOneMessage) {
     const std::string function = GetParam();
-    const test::Xvfb x;
-    const Layer layer;
-    const test::TemporaryDirectory folder;
-    test::writeText(folder / "scene.txt", smallScene());
+    const PreviewRun preview;
+    const Layer& layer = preview.layer;
     const auto run = [&](const std::string& rule) {
-        test::Environment environment = layer.environment(rule);
-        environment.merge(x.environment());
-        return test::runRaytrace({(folder / "scene.txt").string(), "--preview", "--frames", "2",
-                                  "--validate"},
-                                 environment);
+        return test::runRaytrace(
+            {preview.folder.scene().string(), "--preview", "--frames", "2", "--validate"},
+            preview.environment(rule));
     };
     const test::ProcessResult counting = run("");
     ASSERT_EQ(counting.exitCode, 0) << counting.err;
@@ -233,7 +246,7 @@ TEST_P(FaultInjectionPreview, EveryCallFailedEndsInOneMessage) {
             const std::string rule = function + ":" + std::to_string(n) + ":" + result;
             // --frames: no one to press a key, so a lost device fails the run too.
             expectOneMessage(run(rule), rule, "while presenting the preview: ", "--backend cpu",
-                             folder.path());
+                             preview.folder.path());
             EXPECT_EQ(layer.counts()["injected " + function + " " + std::to_string(n) + " " + result], 1)
                 << rule;
         }
@@ -252,17 +265,12 @@ class FaultInjectionPreviewLost : public testing::TestWithParam<std::string> {};
 
 TEST_P(FaultInjectionPreviewLost, TheWindowStaysAndBOrRRendersAgain) {
     const std::string key = GetParam();
-    const test::Xvfb x;
-    const Layer layer;
-    const test::TemporaryDirectory folder;
-    test::writeText(folder / "scene.txt", smallScene());
-    const Image expected = test::render(test::gpu(), loadScene(folder / "scene.txt"), Method::automatic);
-    test::Environment environment = layer.environment("vkQueuePresentKHR:1:VK_ERROR_DEVICE_LOST");
-    environment.merge(x.environment());
-    test::Process preview(test::raytraceCommand({(folder / "scene.txt").string(), "--preview", "--validate"}),
-                          environment);
+    const PreviewRun run;
+    const Image expected = test::render(test::gpu(), loadScene(run.folder.scene()), Method::automatic);
+    test::Process preview(test::raytraceCommand({run.folder.scene().string(), "--preview", "--validate"}),
+                          run.environment("vkQueuePresentKHR:1:VK_ERROR_DEVICE_LOST"));
     std::optional<test::XWindow> window;
-    ASSERT_TRUE(test::waitUntil([&] { return (window = test::XWindow::find(x)) || !preview.running(); }));
+    ASSERT_TRUE(test::waitUntil([&] { return (window = test::XWindow::find(run.x)) || !preview.running(); }));
     ASSERT_TRUE(window) << preview.err();
     EXPECT_TRUE(test::waitUntil([&] {
         return window->title().starts_with("scene.txt | GPU lost: B for the CPU, R to retry | auto | gpu | 1 spp");
@@ -283,7 +291,7 @@ TEST_P(FaultInjectionPreviewLost, TheWindowStaysAndBOrRRendersAgain) {
     ASSERT_EQ(lines.size(), 1u) << result.err;
     EXPECT_EQ(lines[0], "raytrace: the GPU was lost (VK_ERROR_DEVICE_LOST) while presenting the "
                         "preview: the window stays; B renders on the CPU, R tries the GPU again");
-    EXPECT_EQ(layer.counts()["injected vkQueuePresentKHR 1 VK_ERROR_DEVICE_LOST"], 1);
+    EXPECT_EQ(run.layer.counts()["injected vkQueuePresentKHR 1 VK_ERROR_DEVICE_LOST"], 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Keys, FaultInjectionPreviewLost, testing::Values("b", "r"));

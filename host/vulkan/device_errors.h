@@ -22,17 +22,9 @@ class Context;
 // device returns at once.
 void settle(const Context& context) noexcept;
 
-// Runs `work`; a Vulkan failure in it becomes a DeviceError naming `operation`.
-template <class Work>
-decltype(auto) during(std::string_view operation, const Work& work) {
-    try {
-        return work();
-    } catch (const vk::SystemError& error) {
-        throwDeviceError(operation, error);
-    }
-}
-
-// The same for work submitted to the queue: on a failure, the device is settled first.
+// Runs `work`, which submits to the queue or waits on it: a Vulkan failure in it settles the
+// device, then becomes a DeviceError naming `operation`. (Objects made in constructors name
+// theirs in a function-try-block: device_scene.h, trace_pipeline.cpp.)
 template <class Work>
 decltype(auto) duringWork(const Context& context, std::string_view operation, const Work& work) {
     try {
