@@ -17,6 +17,8 @@
 
 #include <algorithm>
 #include <iostream>
+#include <optional>
+#include <set>
 #include <sstream>
 
 namespace rt {
@@ -57,12 +59,26 @@ bool makesBandBuffers(const std::string& function) {
            function != "vkWaitForFences";
 }
 
-// The operation the message names, after "while".
-std::string operationOf(const std::string& function) {
-    if (function == "vkCreateComputePipelines") return "while compiling the trace kernel: ";
+const std::string probing = "probing the device's loop limit";
+const std::string sceneBuffers = "allocating the scene's buffers on the GPU";
+const std::string bandBuffers = "allocating a band's buffers on the GPU";
+
+// The operations a failure of `function` may name, after "while": the device's probe when it
+// opens (host/vulkan/device_quirks.cpp) calls each function once first.
+std::set<std::string> operationsOf(const std::string& function) {
+    if (function == "vkCreateComputePipelines") return {probing, "compiling the trace kernel"};
     if (function == "vkQueueSubmit" || function == "vkWaitForFences")
-        return "while running the render on the GPU: ";
-    return "while allocating a band's buffers on the GPU";
+        return {probing, "running the render on the GPU"};
+    if (function == "vkCreateDescriptorPool" || function == "vkAllocateDescriptorSets")
+        return {probing, bandBuffers};
+    return {probing, sceneBuffers, bandBuffers};
+}
+
+// "raytrace: ... while OPERATION: advice" -> OPERATION.
+std::string operationNamed(const std::string& message) {
+    const std::size_t from = message.find(" while ");
+    if (from == std::string::npos) return "(no operation)";
+    return message.substr(from + 7, message.find(": ", from) - from - 7);
 }
 
 struct Layer {
@@ -159,7 +175,9 @@ TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
     const int calls = layer.counts()[function];
     ASSERT_GT(calls, 0) << function << " is never called by a render";
 
-    int recovered = 0, failed = 0, persistent = 0;
+    // What each fault ended in: "smaller bands", or the operation its one message named.
+    std::map<std::string, int> outcomes;
+    std::optional<int> firstBandCall;  // of `function`: the first that smaller bands got past
     for (const std::string& result : fittingResults.at(function))
         for (int n = 1; n <= calls; ++n) {
             const std::string rule = function + ":" + std::to_string(n) + ":" + result;
@@ -167,34 +185,46 @@ TEST_P(FaultInjectionHeadless, EveryCallFailedEndsInOneMessageOrSmallerBands) {
             const test::ProcessResult faulted = run(folder.path(), rule);
             EXPECT_EQ(layer.counts()["injected " + function + " " + std::to_string(n) + " " + result], 1)
                 << rule << ": the layer did not fail that call";
-            if (outOfMemory(result) && makesBandBuffers(function)) {
-                ++recovered;
-                EXPECT_EQ(faulted.exitCode, 0) << rule << ": " << faulted.err;
+            if (faulted.exitCode == 0) {
+                ++outcomes["smaller bands"];
+                if (!firstBandCall) firstBandCall = n;
+                EXPECT_TRUE(outOfMemory(result) && makesBandBuffers(function)) << rule << " went unnoticed";
                 EXPECT_EQ(faulted.err, "") << rule;
                 EXPECT_NE(faulted.out.find("the device ran out of memory for a band of 32 rows: "
                                            "rendered on in bands of 16"),
                           std::string::npos) << rule << ": " << faulted.out;
                 EXPECT_TRUE(test::readText(folder.path() / "out.tga") == expected) << rule << ": other bytes";
-            } else {
-                ++failed;
-                expectOneMessage(faulted, rule, operationOf(function), "--backend cpu", folder.path());
+                continue;
+            }
+            expectOneMessage(faulted, rule, " while ", "--backend cpu", folder.path());
+            const std::string operation = operationNamed(faulted.err);
+            ++outcomes[operation];
+            EXPECT_TRUE(operationsOf(function).contains(operation)) << rule << ": " << faulted.err;
+            if (outOfMemory(result)) {
+                EXPECT_NE(operation, bandBuffers) << rule << ": not tried in smaller bands";
             }
         }
-    // Memory that stays short: every band size fails, down to the smallest tried.
-    if (makesBandBuffers(function))
+    // Every operation that calls the function was reached (the probe's call, the scene's, ...).
+    for (const std::string& operation : operationsOf(function))
+        if (operation != bandBuffers || function == "vkMapMemory") {
+            EXPECT_GT(outcomes[operation], 0) << function << ": no fault in " << operation;
+        }
+    if (makesBandBuffers(function)) {
+        ASSERT_TRUE(firstBandCall) << function << ": no band got past a fault in smaller bands";
+        // Memory that stays short from the band's first call on: every band size fails, down
+        // to the smallest tried.
         for (const std::string& result : fittingResults.at(function)) {
             if (!outOfMemory(result)) continue;
-            ++persistent;
-            const std::string rule = function + ":1+:" + result;
+            const std::string rule = function + ":" + std::to_string(*firstBandCall) + "+:" + result;
             const SceneFolder folder;
-            expectOneMessage(run(folder.path(), rule), rule,
-                             "allocating a band's buffers on the GPU, also in bands of 2 rows",
+            expectOneMessage(run(folder.path(), rule), rule, bandBuffers + ", also in bands of 2 rows: ",
                              "--backend cpu", folder.path());
+            ++outcomes["short from call " + std::to_string(*firstBandCall) + " on, bands down to 2 rows"];
         }
-    std::cout << method << ", " << function << ": " << calls << " calls, "
-              << recovered + failed << " faults injected: " << recovered
-              << " rendered in smaller bands, " << failed << " failed with one message; "
-              << persistent << " runs short of memory from the first call on: one message\n";
+    }
+    std::cout << method << ", " << function << ": " << calls << " calls;";
+    for (const auto& [outcome, runs] : outcomes) std::cout << " " << outcome << ": " << runs << ";";
+    std::cout << "\n";
 }
 
 std::vector<HeadlessCase> headlessCases() {

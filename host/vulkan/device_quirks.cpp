@@ -4,6 +4,7 @@
 #include "layout.h"
 #include "vulkan/buffer.h"
 #include "vulkan/context.h"
+#include "vulkan/device_errors.h"
 
 #include "probeLoopLimitSpv.spv.h"
 
@@ -16,6 +17,8 @@ namespace {
 // Each of the probe's two loops runs this many times on a device that lets them: together
 // more than any limit seen (lavapipe of Mesa 22.3.6: the two ran 40000 and 25534 times).
 constexpr std::uint32_t probeCount = 40000;
+
+constexpr std::string_view probing = "probing the device's loop limit";  // for a device failure
 
 // The iterations the probe's two loops ran in all.
 std::uint32_t probeLoops(const Context& context) {
@@ -77,9 +80,12 @@ std::uint32_t probeLoops(const Context& context) {
                             vk::PipelineStageFlagBits::eHost, {}, toHost, {}, {});
     command.end();
     const vk::raii::Fence fence(context.device, vk::FenceCreateInfo{});
-    context.queue.submit(vk::SubmitInfo{.commandBufferCount = 1, .pCommandBuffers = &*command}, *fence);
-    if (context.device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
-        throw RuntimeError("waiting for the GPU failed (the loop-limit probe)");
+    // Settled while the fence and the command buffer are still there to be waited for.
+    duringWork(context, probing, [&] {
+        context.queue.submit(vk::SubmitInfo{.commandBufferCount = 1, .pCommandBuffers = &*command}, *fence);
+        if (context.device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+            throw RuntimeError("waiting for the GPU failed (the loop-limit probe)");
+    });
     const auto* result = static_cast<const std::uint32_t*>(counts.read());
     return result[0] + result[1];
 }
@@ -110,7 +116,7 @@ DeviceQuirks probeQuirks(const Context& context) {
         .maxStorageBufferRange = properties.limits.maxStorageBufferRange,
         .maxTexelBufferElements = properties.limits.maxTexelBufferElements,
     };
-    const std::uint32_t ran = probeLoops(context);
+    const std::uint32_t ran = duringWork(context, probing, [&] { return probeLoops(context); });
     if (ran < 2 * probeCount) quirks.loopLimit = ran;
     return quirks;
 }
