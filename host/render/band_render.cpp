@@ -81,9 +81,10 @@ void renderInBands(Backend& backend, const Scene& scene, const RenderSettings& s
     for (int first = 0; first < height;) {
         int count = 0;
         RenderReport bandReport;
+        const int asked = rows;
         const Image rendered =
             renderShrinking(backend, prepared, settings, first, margin, rows, bandReport, count);
-        maxRows = std::min(maxRows, rows);  // what the device had no memory for stays too big
+        if (rows < asked) maxRows = rows;  // what the device had no memory for stays too big
         const int from = std::max(0, first - margin);
         report += bandReport;
         if (from == first && rendered.height == count)
