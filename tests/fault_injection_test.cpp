@@ -240,6 +240,32 @@ std::vector<HeadlessCase> headlessCases() {
 INSTANTIATE_TEST_SUITE_P(Calls, FaultInjectionHeadless, testing::ValuesIn(headlessCases()),
                          [](const auto& info) { return info.param.method + "_" + info.param.function; });
 
+// A band past the first runs short: the image goes on in smaller bands from there, and is
+// still the very bytes of one render.
+TEST(FaultInjectionBands, ABandShortOfMemoryMidImageGoesOnInSmallerBands) {
+    const Layer layer;
+    const SceneFolder folder;
+    const auto run = [&](const std::string& output, const std::string& rule) {
+        return test::runRaytrace({folder.scene().string(), (folder.path() / output).string(),
+                                  "--validate", "--stats", "--band-rows", "8"},
+                                 layer.environment(rule));
+    };
+    const test::ProcessResult counting = run("whole.tga", "");
+    ASSERT_EQ(counting.exitCode, 0) << counting.err;
+    ASSERT_NE(counting.out.find("bands     4 of at most 8 rows"), std::string::npos) << counting.out;
+    // The last allocation is the last band's: 32 rows in bands of 8, the fourth one short.
+    const std::string rule = "vkAllocateMemory:" + std::to_string(layer.counts()["vkAllocateMemory"]) +
+                             ":VK_ERROR_OUT_OF_DEVICE_MEMORY";
+    const test::ProcessResult faulted = run("banded.tga", rule);
+    ASSERT_EQ(faulted.exitCode, 0) << faulted.err;
+    EXPECT_EQ(faulted.err, "");
+    EXPECT_NE(faulted.out.find("the device ran out of memory for a band of 8 rows: rendered on in "
+                               "bands of 4"),
+              std::string::npos) << faulted.out;
+    EXPECT_NE(faulted.out.find("bands     5 of at most 8 rows"), std::string::npos) << faulted.out;
+    EXPECT_TRUE(test::readText(folder.path() / "banded.tga") == test::readText(folder.path() / "whole.tga"));
+}
+
 #if RT_HAS_PREVIEW
 
 // An X server, the layer and the small scene: what a preview under faults runs on.
