@@ -76,6 +76,7 @@ bool PreviewState::changeSamples(int direction) {
 
 std::string PreviewState::title() const {
     std::string title = scenePath_.filename().string();
+    if (gpuLost_) title += " | GPU lost: B for the CPU, R to retry";
     if (!error_.empty()) title += " | error: " + error_;
     title += " | " + std::string(methodInfo(settings_.method).name);
     title += backend_ == BackendKind::gpu ? " | gpu" : " | cpu";
@@ -85,7 +86,7 @@ std::string PreviewState::title() const {
         char milliseconds[32];
         std::snprintf(milliseconds, sizeof milliseconds, " | %.1f ms", *renderMs_);
         title += milliseconds;
-    } else {
+    } else if (!gpuLost_) {
         title += " | rendering";
     }
     return title;
