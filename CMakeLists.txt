@@ -86,6 +86,7 @@ add_library(raytracer STATIC
   host/scene/random_scene.cpp
   host/scene/scene_text.cpp
   host/image/atomic_file.cpp
+  host/image/standard_output.cpp
   host/image/temporary_files.cpp
   host/image/tga.cpp
   host/image/png.cpp
@@ -127,7 +128,15 @@ target_compile_definitions(raytracer_vulkan PUBLIC VULKAN_HPP_NO_CONSTRUCTORS VU
 target_link_libraries(raytracer_vulkan PRIVATE Vulkan::Headers glm::glm)
 target_precompile_headers(raytracer_vulkan PRIVATE host/vulkan/raii.h)
 
-add_executable(raytrace host/cli/main.cpp)
+# raytrace_version.h for --version: the project's version and `git describe`, checked at every build.
+add_custom_target(raytrace_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${RT_GENERATED_DIR}/raytrace_version.h -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${RT_GENERATED_DIR}/raytrace_version.h
+  COMMENT "the version raytrace is built as")
+add_executable(raytrace host/cli/main.cpp host/cli/version.cpp)
+add_dependencies(raytrace raytrace_version)
+target_include_directories(raytrace PRIVATE ${RT_GENERATED_DIR})
 target_link_libraries(raytrace PRIVATE raytracer CLI11::CLI11)
 if(RT_PREVIEW)
   # The only code that sees GLFW; the headless paths never call it.
@@ -154,6 +163,9 @@ target_compile_definitions(raytrace-kernel-variants PRIVATE VULKAN_HPP_NO_CONSTR
 target_precompile_headers(raytrace-kernel-variants PRIVATE host/vulkan/raii.h)
 
 add_subdirectory(bench)
+
+# Install rules (GNUInstallDirs), the man page, bash completion and the .deb (CPack).
+include(cmake/install.cmake)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -1,10 +1,13 @@
 // raytrace: scene file in, image file out. The one place where exceptions become exit codes.
 #include "render/backend.h"
 #include "render/band_render.h"
+#include "cli/help_formatter.h"
 #include "cli/stats.h"
+#include "cli/version.h"
 #include "base/errors.h"
 #include "base/exit_code.h"
 #include "image/atomic_file.h"
+#include "image/standard_output.h"
 #include "image/temporary_files.h"
 #include "image/tga.h"
 #include "image/write_image.h"
@@ -20,8 +23,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <unistd.h>
 
@@ -32,6 +37,8 @@ using namespace rt;
 struct Options {
     std::string scene;
     std::string output;
+    std::optional<ImageFormat> format;
+    bool version = false;
     BackendOptions backend;
     std::string method = "auto";
     Accel accel = Accel::automatic;
@@ -80,6 +87,8 @@ Sampling samplingOf(const Options& options) {
 void runPreviewOf(const Options& options) {
     if (options.scene.empty())
         throw InputError("give a scene file: raytrace SCENE --preview (see --help)");
+    if (options.scene == "-" || isStandardOutput(options.output))
+        throw InputError("--preview watches a scene file and saves to files: it takes no `-`");
     const std::filesystem::path saveAs =
         options.output.empty() ? std::filesystem::path(options.scene).stem().concat(".png")
                                : std::filesystem::path(options.output);
@@ -93,7 +102,17 @@ void runPreviewOf(const Options& options) {
                 .frames = options.frames});
 }
 
+// OUTPUT `-` is standard output, which takes no temporary file and cannot be taken back.
+std::unique_ptr<ByteSink> openOutput(const std::string& output) {
+    if (isStandardOutput(output)) return std::make_unique<StandardOutput>();
+    return std::make_unique<AtomicFile>(output);
+}
+
 int run(const Options& options) {
+    if (options.version) {
+        printVersion(std::cout, options.backend.device);
+        return 0;
+    }
     if (options.listDevices) {
         listDevicesTo(std::cout);
         return 0;
@@ -109,7 +128,9 @@ int run(const Options& options) {
     RunStats stats;
     const Method method = methodFromName(options.method);
     const Sampling sampling = samplingOf(options);
-    const ImageFormat format = imageFormatFor(options.output);
+    const ImageFormat format = outputFormat(options.output, options.format);
+    // With the image on stdout, everything else goes to stderr.
+    std::ostream& report = isStandardOutput(options.output) ? std::cerr : std::cout;
 
     const Timer sceneTimer;
     const Scene scene = loadScene(options.scene);
@@ -125,7 +146,8 @@ int run(const Options& options) {
     stats.scene = sceneTimer.milliseconds();
 
     // Opened before the render: an unwritable destination fails now, not after it.
-    AtomicFile file(options.output);
+    const std::unique_ptr<ByteSink> output = openOutput(options.output);
+    ByteSink& file = *output;
 
     const Timer setupTimer;
     const std::unique_ptr<Backend> backend = makeBackend(options.backend);
@@ -171,7 +193,7 @@ int run(const Options& options) {
     stats.height = scene.height;
     stats.spheres = scene.spheres.size();
     stats.lights = scene.lights.size();
-    if (options.stats) printStats(stats, std::cout);
+    if (options.stats) printStats(stats, report);
     if (!options.statsJson.empty()) writeStatsJson(stats, options.statsJson);
     return 0;
 }
@@ -180,68 +202,98 @@ int run(const Options& options) {
 
 int main(int argc, char** argv) {
     installSignalCleanup();
+    // A reader of OUTPUT - that goes away would kill us silently with SIGPIPE; ignored, the
+    // write fails with EPIPE and the program says so once and exits with 1.
+    std::signal(SIGPIPE, SIG_IGN);
     CLI::App app{"Renders a scene of the Codermind ray tracing tutorial (v1.0 format) with a "
                  "Vulkan compute shader, or on the CPU.",
                  "raytrace"};
     app.footer("Exit codes: 0 done, 1 runtime failure (device, memory, file system), "
                "2 bad input (options, scene file).");
     Options options;
-    app.add_option("scene", options.scene, "scene file in the tutorial's v1.0 format");
-    app.add_option("output", options.output,
-                   "image to write: .tga (24-bit, as the tutorial) or .png; with --preview, "
-                   "where the S key saves");
+    // Option texts are words (`gpu|cpu`), not CLI11's type names and value mappings.
+    app.formatter(std::make_shared<HelpFormatter>());
+    app.add_option("SCENE", options.scene,
+                   "scene file in the tutorial's v1.0 format; - reads standard input");
+    app.add_option("OUTPUT", options.output,
+                   "image to write: .tga (24-bit, as the tutorial) or .png; - writes it to "
+                   "standard output (with --format); with --preview, where the S key saves");
+    app.add_flag("--version", options.version,
+                 "print the version, the Vulkan loader's and the device's, and exit");
+    const std::map<std::string, ImageFormat> formats{{"tga", ImageFormat::tga},
+                                                     {"png", ImageFormat::png}};
+    app.add_option("--format", options.format,
+                   "the image format: needed for OUTPUT -; with a file name it must agree "
+                   "with the extension")
+        ->transform(CLI::CheckedTransformer(formats))
+        ->option_text("tga|png");
     const std::map<std::string, BackendKind> backends{{"gpu", BackendKind::gpu},
                                                       {"cpu", BackendKind::cpu}};
     app.add_option("--backend", options.backend.kind, "gpu (Vulkan compute, default) or cpu")
-        ->transform(CLI::CheckedTransformer(backends));
-    app.add_option("--method", options.method, "how to trace: " + methodNames())
-        ->capture_default_str();
+        ->transform(CLI::CheckedTransformer(backends))
+        ->option_text("gpu|cpu");
+    app.add_option("--method", options.method, "how to trace (default auto)")
+        ->option_text(methodNames());
     const std::map<std::string, Accel> accels{
         {"auto", Accel::automatic}, {"none", Accel::none}, {"bvh", Accel::bvh}};
     app.add_option("--accel", options.accel,
                    "auto (a BVH from " + std::to_string(bvhCrossover) +
-                       " spheres on), none (test every sphere) or bvh; the image is the same")
-        ->transform(CLI::CheckedTransformer(accels));
+                       " spheres on, the default), none (test every sphere) or bvh; the image "
+                       "is the same")
+        ->transform(CLI::CheckedTransformer(accels))
+        ->option_text("auto|none|bvh");
     app.add_option("--spp", options.spp,
                    "samples per pixel: a square (1, 4, 16 ... 1024) on a stratified grid, or "
-                   "adaptive")
-        ->capture_default_str();
+                   "adaptive (default 1)")
+        ->option_text("N|adaptive");
     app.add_option("--adaptive-threshold", options.threshold,
                    "--spp adaptive: steps neighbours may differ by before a pixel gets more "
-                   "samples (default " + std::to_string(int(Sampling{}.threshold)) + ")");
+                   "samples (default " + std::to_string(int(Sampling{}.threshold)) + ")")
+        ->option_text("STEPS");
     app.add_option("--device", options.backend.device,
-                   "GPU to use: an index or part of a name from --list-devices");
+                   "GPU to use: an index or part of a name from --list-devices")
+        ->option_text("N|NAME");
     app.add_flag("--list-devices", options.listDevices, "list the Vulkan devices and exit");
     // Refused rather than hit: a hundred thousand threads would fail half-way through starting.
     app.add_option("--threads", options.backend.threads, "CPU backend threads (default: all cores)")
-        ->check(CLI::Range(1u, 1024u));
+        ->check(CLI::Range(1u, 1024u))
+        ->option_text("N");
     app.add_flag("--validate", options.backend.validation,
                  "enable the Khronos validation layer; any message fails the run");
     app.add_flag("--validate-thorough", options.backend.thoroughValidation,
                  "--validate with synchronisation, GPU-assisted and best-practices checks too "
-                 "(slow: the layer instruments the shader)");
-    app.add_flag("--stats", options.stats, "print the device and each phase's time in ms");
-    app.add_option("--stats-json", options.statsJson, "write the --stats figures as JSON");
+                 "(slow: the layer instruments the shader); not with --preview");
+    app.add_flag("--stats", options.stats,
+                 "print the device and each phase's time in ms (on stderr with OUTPUT -); not with "
+                 "--preview");
+    app.add_option("--stats-json", options.statsJson,
+                   "write the --stats figures as JSON; not with --preview")
+        ->option_text("FILE");
     CLI::Option* preview = app.add_flag(
         "--preview", options.preview,
-        "show the render in a window that follows the scene file as it changes (F1: keys)");
+        "show the render in a window that follows the scene file as it changes (F1: keys); "
+        "not with --stats, --stats-json, --max-memory, --band-rows or --validate-thorough");
     app.add_option("--frames", options.frames,
                    "with --preview: render and present N frames, then quit (for tests)")
         ->check(CLI::PositiveNumber)
-        ->needs(preview);
+        ->needs(preview)
+        ->option_text("N");
     app.add_option("--max-memory", options.maxMemory,
                    "refuse a render that needs more memory than this (bytes, or 512M, 4G, ...; "
-                   "default: this machine's memory, " + byteText(physicalMemoryBytes()) + ")")
-        ->transform(CLI::AsSizeValue(false));
+                   "default: this machine's physical memory); not with --preview")
+        ->transform(CLI::AsSizeValue(false))
+        ->option_text("SIZE");
     app.add_option("--band-rows", options.bandRows,
                    "render and write the image in bands of at most N rows (default: 16 Mi "
-                   "pixels a band for TGA, streamed to the file; the whole image for PNG)")
-        ->check(CLI::PositiveNumber);
+                   "pixels a band for TGA, streamed to the file; the whole image for PNG); not with "
+                   "--preview")
+        ->check(CLI::PositiveNumber)
+        ->option_text("N");
     app.add_flag("--quiet", options.quiet, "no progress bar on stderr");
     app.add_option("--progress-after", options.progressAfter,
                    "show the progress bar (on a terminal) for renders estimated at more than this "
-                   "many seconds")
-        ->capture_default_str();
+                   "many seconds (default 1)")
+        ->option_text("SECONDS");
     // --max-memory guards the image written to a file; --validate-thorough has been run over
     // the headless render paths only (tests/validation_test.cpp), not the preview's swapchain.
     for (const char* headlessOnly :

@@ -3,21 +3,23 @@
 // flushed. A failed or interrupted run leaves an existing file at the target untouched.
 #pragma once
 
+#include "image/byte_sink.h"
+
 #include <cstddef>
 #include <filesystem>
 #include <span>
 
 namespace rt {
 
-class AtomicFile {
+class AtomicFile : public ByteSink {
 public:
     explicit AtomicFile(std::filesystem::path target);  // creates the temporary file
-    ~AtomicFile();                                       // removes it unless committed
+    ~AtomicFile() override;                              // removes it unless committed
     AtomicFile(const AtomicFile&) = delete;
     AtomicFile& operator=(const AtomicFile&) = delete;
 
-    void write(std::span<const std::byte> bytes);
-    void commit();  // flush, close and rename over the target
+    void write(std::span<const std::byte> bytes) override;
+    void commit() override;  // flush, close and rename over the target
 
     const std::filesystem::path& temporaryPath() const { return temporary_; }
 

@@ -1,7 +1,7 @@
 #include "image/png.h"
 
 #include "base/errors.h"
-#include "image/atomic_file.h"
+#include "image/byte_sink.h"
 
 #include <stb_image_write.h>
 
@@ -14,7 +14,7 @@ namespace rt {
 namespace {
 
 struct WriteContext {
-    AtomicFile* file;
+    ByteSink* file;
     std::exception_ptr error;
 };
 
@@ -37,7 +37,7 @@ void checkPngFits(int width, int height) {
                          " pixels (stb_image_write); write a .tga file for larger images");
 }
 
-void writePng(const Image& image, AtomicFile& file) {
+void writePng(const Image& image, ByteSink& file) {
     checkPngFits(image.width, image.height);
     // PNG stores the top row first; ours is the bottom one, so start at the last row and
     // step backwards.

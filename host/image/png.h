@@ -5,11 +5,11 @@
 
 namespace rt {
 
-class AtomicFile;
+class ByteSink;
 
 // stb_image_write encodes the whole file in memory with int sizes: refuse what overflows.
 void checkPngFits(int width, int height);
 
-void writePng(const Image& image, AtomicFile& file);
+void writePng(const Image& image, ByteSink& file);
 
 }  // namespace rt

@@ -1,7 +1,7 @@
 #include "image/tga.h"
 
 #include "base/errors.h"
-#include "image/atomic_file.h"
+#include "image/byte_sink.h"
 
 #include <string>
 
@@ -29,12 +29,12 @@ void appendTgaRow(const Rgb8* row, int width, std::vector<std::uint8_t>& out) {
     }
 }
 
-void writeTga(const Image& image, AtomicFile& file) {
+void writeTga(const Image& image, ByteSink& file) {
     TgaWriter writer(file, image.width, image.height);
     writer.writeRows(image);
 }
 
-TgaWriter::TgaWriter(AtomicFile& file, int width, int height)
+TgaWriter::TgaWriter(ByteSink& file, int width, int height)
     : file_(file), width_(width), height_(height) {
     const auto header = tgaHeader(width, height);
     file_.write(std::as_bytes(std::span(header)));

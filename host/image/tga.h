@@ -9,7 +9,7 @@
 
 namespace rt {
 
-class AtomicFile;
+class ByteSink;
 
 inline constexpr int tgaMaxSide = 65535;  // width and height are 16-bit fields
 
@@ -20,18 +20,18 @@ std::array<std::uint8_t, 18> tgaHeader(int width, int height);
 // One row of pixels as TGA stores it: b, g, r for each pixel.
 void appendTgaRow(const Rgb8* row, int width, std::vector<std::uint8_t>& out);
 
-void writeTga(const Image& image, AtomicFile& file);
+void writeTga(const Image& image, ByteSink& file);
 
 // Writes a TGA a band of rows at a time, from y = 0 up, as a banded render hands them on
 // (host/render/band_render.h): memory bounded by the band, not the image.
 class TgaWriter {
 public:
-    TgaWriter(AtomicFile& file, int width, int height);  // writes the header
+    TgaWriter(ByteSink& file, int width, int height);  // writes the header
     void writeRows(const Image& rows);                   // the next rows.height rows
     int rowsWritten() const { return rowsWritten_; }
 
 private:
-    AtomicFile& file_;
+    ByteSink& file_;
     int width_, height_, rowsWritten_ = 0;
     std::vector<std::uint8_t> chunk_;
 };

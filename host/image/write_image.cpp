@@ -21,6 +21,23 @@ ImageFormat imageFormatFor(const std::filesystem::path& path) {
                      "' (write .tga or .png)");
 }
 
+bool isStandardOutput(const std::filesystem::path& path) { return path == "-"; }
+
+ImageFormat outputFormat(const std::filesystem::path& output, std::optional<ImageFormat> asked) {
+    if (isStandardOutput(output)) {
+        if (!asked)
+            throw InputError("OUTPUT - writes to standard output: say which format with "
+                             "--format tga or --format png");
+        return *asked;
+    }
+    const ImageFormat format = imageFormatFor(output);
+    if (asked && *asked != format)
+        throw InputError(output.string() + ": --format " +
+                         (*asked == ImageFormat::tga ? "tga" : "png") +
+                         " disagrees with the file's extension");
+    return format;
+}
+
 void checkImageFits(ImageFormat format, int width, int height) {
     if (format == ImageFormat::png)
         checkPngFits(width, height);
@@ -28,7 +45,7 @@ void checkImageFits(ImageFormat format, int width, int height) {
         tgaHeader(width, height);
 }
 
-void writeImage(const Image& image, ImageFormat format, AtomicFile& file) {
+void writeImage(const Image& image, ImageFormat format, ByteSink& file) {
     if (format == ImageFormat::png)
         writePng(image, file);
     else

@@ -427,7 +427,7 @@ Scene parseScene(std::string_view text, std::string source) {
 Scene loadScene(const std::filesystem::path& path) {
     std::string text = readSceneFile(path);
     if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
-    return Parser(std::move(text), path.string()).parse();  // compacted in place: no copy
+    return Parser(std::move(text), sceneSourceName(path)).parse();  // compacted in place: no copy
 }
 
 }  // namespace rt

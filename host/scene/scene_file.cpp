@@ -47,16 +47,8 @@ void refuseBinary(std::string_view chunk, long& line, const std::string& source)
     throw InputError(source + ": is larger than a scene file may be (1 GiB)");
 }
 
-}  // namespace
-
-std::string readSceneFile(const std::filesystem::path& path) {
-    const std::string source = path.string();
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        if (errno == ENOENT) throw InputError(source + ": no such file");
-        throw InputError(source + ": cannot be opened: " + std::strerror(errno));
-    }
-    const FileDescriptor file(fd);
+// The text behind an open descriptor, checked as it comes.
+std::string readSceneText(int fd, const std::string& source) {
     struct stat status {};
     if (::fstat(fd, &status) != 0)
         throw InputError(source + ": cannot be read: " + std::strerror(errno));
@@ -78,6 +70,24 @@ std::string readSceneFile(const std::filesystem::path& path) {
         if (text.size() + std::size_t(n) > maxSceneBytes) refuseSize(source);
         text.append(chunk, std::size_t(n));
     }
+}
+
+}  // namespace
+
+std::string sceneSourceName(const std::filesystem::path& path) {
+    return path == "-" ? "<stdin>" : path.string();
+}
+
+std::string readSceneFile(const std::filesystem::path& path) {
+    const std::string source = sceneSourceName(path);
+    if (path == "-") return readSceneText(STDIN_FILENO, source);  // not ours to close
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        if (errno == ENOENT) throw InputError(source + ": no such file");
+        throw InputError(source + ": cannot be opened: " + std::strerror(errno));
+    }
+    const FileDescriptor file(fd);
+    return readSceneText(fd, source);
 }
 
 }  // namespace rt

@@ -15,7 +15,11 @@ namespace rt {
 // and small enough that every position in it fits in 32 bits and every line number in an int.
 inline constexpr std::size_t maxSceneBytes = std::size_t(1) << 30;
 
-// The file's text. Throws InputError naming the file (and the line, for binary data).
+// The file's text; `-` reads standard input. Throws InputError naming the file (and the line,
+// for binary data).
 std::string readSceneFile(const std::filesystem::path& path);
+
+// What messages call the file: its path, or `<stdin>` for `-`.
+std::string sceneSourceName(const std::filesystem::path& path);
 
 }  // namespace rt

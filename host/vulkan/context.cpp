@@ -274,6 +274,19 @@ std::vector<DeviceInfo> listDevices() {
     return infos;
 }
 
+std::string loaderVersion() {
+    const vk::raii::Context loader;
+    return versionString(loader.enumerateInstanceVersion());
+}
+
+DeviceInfo chosenDevice(const std::optional<std::string>& choice) {
+    selectDriversFor(choice);
+    const vk::raii::Context loader;
+    const vk::raii::Instance instance = createInstance(loader, nullptr, ValidationLevel::off);
+    const std::uint32_t index = chooseDevice(instance, choice, vk::raii::SurfaceKHR(nullptr));
+    return describe(vk::raii::PhysicalDevices(instance)[index], index);
+}
+
 Context::Context(const ContextOptions& options)
     : log((selectDriversFor(options.device),
            options.validation != ValidationLevel::off ? std::make_unique<ValidationLog>() : nullptr)),

@@ -1,7 +1,8 @@
-// What --list-devices shows, without the weight of the Vulkan C++ headers.
+// What --list-devices and --version show, without the weight of the Vulkan C++ headers.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,11 @@ struct DeviceInfo {
 
 // Every device the loader offers, in its order (the indices --device takes).
 std::vector<DeviceInfo> listDevices();
+
+// The Vulkan loader's own version (vkEnumerateInstanceVersion), e.g. "1.3.239".
+std::string loaderVersion();
+
+// The device a render with this --device would use. Throws RuntimeError when there is none.
+DeviceInfo chosenDevice(const std::optional<std::string>& choice);
 
 }  // namespace rt::vulkan
