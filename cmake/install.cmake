@@ -68,7 +68,9 @@ TGA or PNG, to a file or standard output; --preview shows a window that follows\
 the scene file.")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
-# Depends: what dpkg-shlibdeps (dpkg-dev) finds the binaries linked against, by Debian's names.
+# Depends: what dpkg-shlibdeps (dpkg-dev) finds the binaries linked against, by Debian's names,
+# after the Vulkan loader, which vulkan_raii.hpp opens with dlopen (so no linker sees it).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS libvulkan1)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The Vulkan driver is not linked: lavapipe (or a GPU's driver) is found by the loader.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS mesa-vulkan-drivers)

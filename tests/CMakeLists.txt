@@ -14,6 +14,7 @@ add_executable(raytrace_tests
   cli_bands_test.cpp
   cli_faults_test.cpp
   file_watcher_test.cpp
+  install_test.cpp
   keys_test.cpp
   letterbox_test.cpp
   parity_test.cpp
@@ -28,15 +29,26 @@ add_executable(raytrace_tests
   save_name_test.cpp
   scene_file_test.cpp
   seed_test.cpp
+  standard_output_test.cpp
   tga_test.cpp
-  validation_test.cpp)
+  validation_test.cpp
+  version_test.cpp)
 target_link_libraries(raytrace_tests PRIVATE raytracer GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(raytrace_tests PRIVATE
   RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RT_RAYTRACE_EXE="$<TARGET_FILE:raytrace>"
   RT_HAS_PREVIEW=$<BOOL:${RT_PREVIEW}>
-  RT_BENCH_EXE="$<TARGET_FILE:raytrace-bench>")
-add_dependencies(raytrace_tests raytrace raytrace-bench)
+  RT_BENCH_EXE="$<TARGET_FILE:raytrace-bench>"
+  RT_PROJECT_VERSION="${PROJECT_VERSION}"
+  RT_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  RT_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  RT_CPACK_COMMAND="${CMAKE_CPACK_COMMAND}"
+  RT_HAS_MAN_PAGE=$<TARGET_EXISTS:raytrace_man_page>)
+# install_test.cpp installs what the build made: all of it must be there.
+add_dependencies(raytrace_tests raytrace raytrace-bench raytrace-accuracy)
+if(TARGET raytrace_man_page)
+  add_dependencies(raytrace_tests raytrace_man_page)
+endif()
 
 # Every test runs on real lavapipe, whatever else is installed.
 set(RT_TEST_ENVIRONMENT

@@ -62,6 +62,30 @@ TEST(Cli, HelpNamesTheOptionsAndExitsZero) {
         EXPECT_NE(result.out.find(option), std::string::npos) << option;
 }
 
+// Words, not CLI11's mappings (`ENUM:value in {cpu->1,gpu->0}`) or its type names.
+TEST(Cli, HelpShowsTheWordsAnOptionTakes) {
+    const auto result = runRaytrace({"--help"});
+    EXPECT_EQ(result.exitCode, 0);
+    for (const char* words : {"--backend gpu|cpu", "--accel auto|none|bvh", "--format tga|png",
+                              "--spp N|adaptive", "--device N|NAME", "--max-memory SIZE"})
+        EXPECT_NE(result.out.find(words), std::string::npos) << words << "\n" << result.out;
+    // --method's word is the methods' names, in the order of their table.
+    const std::size_t method = result.out.find("--method ");
+    ASSERT_NE(method, std::string::npos);
+    const std::size_t from = method + 9;
+    std::string names = result.out.substr(from, result.out.find_first_of(" \n", from) - from);
+    std::vector<std::string> words;
+    for (std::size_t at = 0; at <= names.size();) {
+        const std::size_t bar = std::min(names.find('|', at), names.size());
+        words.push_back(names.substr(at, bar - at));
+        at = bar + 1;
+    }
+    std::ranges::sort(words);
+    EXPECT_EQ(words, (std::vector<std::string>{"auto", "double", "robust", "seed"})) << names;
+    for (const char* jargon : {"ENUM", "value in", "->", "TEXT", "UINT", "FLOAT", "Excludes:", "Needs:"})
+        EXPECT_EQ(result.out.find(jargon), std::string::npos) << jargon << "\n" << result.out;
+}
+
 TEST(Cli, StatsPrintEveryPhaseAndTheJsonHoldsTheSameKeys) {
     const test::TemporaryDirectory directory;
     const auto json = directory / "stats.json";

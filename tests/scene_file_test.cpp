@@ -69,5 +69,53 @@ TEST(SceneFile, SaysWhyAFileCannotBeOpened) {
               path.string() + ": cannot be opened: Not a directory");
 }
 
+// `-` is standard input. Here the test's own stdin is swapped for a file for the call.
+TEST(SceneFile, DashReadsStandardInputAndIsCalledStdinInMessages) {
+    const test::TemporaryDirectory directory;
+    test::writeText(directory / "scene.txt", "Scene {}\n\nbinary \x01\n");
+    const int saved = ::dup(STDIN_FILENO);
+    const int file = ::open((directory / "scene.txt").c_str(), O_RDONLY);
+    ASSERT_GE(file, 0);
+    ::dup2(file, STDIN_FILENO);
+    ::close(file);
+    const std::string refusal = refusalOf([] { readSceneFile("-"); });
+    ::dup2(saved, STDIN_FILENO);
+    ::close(saved);
+    EXPECT_EQ(refusal, "<stdin>:3: contains control character 0x01: not a scene text file");
+    EXPECT_EQ(sceneSourceName("-"), "<stdin>");
+    EXPECT_EQ(sceneSourceName("./-"), "./-");  // a file that is called `-`
+}
+
+// The program with SCENE -: a scene through a pipe gives the very bytes the file gives.
+TEST(SceneFile, AScenePipedToTheProgramRendersTheSameBytesAsTheFile) {
+    const test::TemporaryDirectory directory;
+    const std::string scene = (test::sourceDirectory() / "scenes/codermind.txt").string();
+    const auto fromFile = directory / "file.tga", fromPipe = directory / "pipe.tga";
+    const auto file = test::runRaytrace({scene, fromFile.string(), "--backend", "cpu"});
+    ASSERT_EQ(file.exitCode, 0) << file.err;
+    const auto piped = test::runRaytraceThrough(
+        {"/bin/bash", "-c", "set -o pipefail; cat '" + scene + "' | \"$0\" \"$@\""},
+        {"-", fromPipe.string(), "--backend", "cpu"});
+    ASSERT_EQ(piped.exitCode, 0) << piped.err;
+    EXPECT_EQ(piped.err, "");
+    EXPECT_EQ(test::readText(fromPipe), test::readText(fromFile));
+}
+
+TEST(SceneFile, ABrokenSceneOnStandardInputIsNamedStdinWithItsLine) {
+    const test::TemporaryDirectory directory;
+    test::writeText(directory / "bad.txt",
+                    "Scene { Version.Major = 1; Version.Minor = 0;\n"
+                    "NumberOfMaterials = 0; NumberOfSpheres = 1; NumberOfLights = 0; }\n"
+                    "\n"
+                    "Sphere0 { Center = 0, 0, 0; Size = 1; Material.Id = 3; }\n");
+    const auto out = directory / "out.tga";
+    const auto result = test::runRaytraceThrough(
+        {"/bin/bash", "-c", "exec \"$0\" \"$@\" < '" + (directory / "bad.txt").string() + "'"},
+        {"-", out.string()});
+    EXPECT_EQ(result.exitCode, 2);
+    EXPECT_EQ(result.err, "raytrace: <stdin>:4: Sphere0: Material.Id 3 is out of range (0 materials)\n");
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace rt
