@@ -1,6 +1,7 @@
 # Writes raytrace_version.h: the project's version and, when built from a git checkout of this very
 # tree, `git describe` (a tarball, or a tarball unpacked inside another repository, has none).
-# Rewritten only when the text changes, so that nothing rebuilds needlessly. Run at every build:
+# Rewritten only when the text changes (file(CONFIGURE)), so that nothing rebuilds needlessly.
+# Run at every build:
 # cmake -DSOURCE_DIR=... -DVERSION=... -DOUTPUT=... -P version.cmake
 set(described "")
 find_program(GIT git)
@@ -24,9 +25,4 @@ inline constexpr const char* programVersion = \"${VERSION}\";
 inline constexpr const char* gitDescription = \"${described}\";  // empty: not built from git
 }
 ")
-if(EXISTS ${OUTPUT})
-  file(READ ${OUTPUT} old)
-endif()
-if(NOT old STREQUAL text)
-  file(WRITE ${OUTPUT} "${text}")
-endif()
+file(CONFIGURE OUTPUT ${OUTPUT} CONTENT "${text}" @ONLY)  # writes only a changed text
