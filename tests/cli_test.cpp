@@ -203,7 +203,10 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{{defaultScene, "{out}", "--device", "9"}, 2, "--device 9"},
         Refusal{{defaultScene, "{out}", "--threads", "100000"}, 2, "--threads"},
         Refusal{{defaultScene, "{out}", "--max-memory", "lots"}, 2, "--max-memory"},
-        Refusal{{defaultScene, "{out}", "--device", "no-such-gpu"}, 2, "no device has that name"}),
+        Refusal{{defaultScene, "{out}", "--device", "no-such-gpu"}, 2, "no device has that name"},
+        Refusal{{"-", "--preview"}, 2, "--preview watches a scene file"},
+        Refusal{{defaultScene, "-", "--preview"}, 2, "it takes no `-`"},
+        Refusal{{defaultScene, "{out}", "--format", "jpeg"}, 2, "--format"}),
     [](const testing::TestParamInfo<Refusal>& info) { return "case" + std::to_string(info.index); });
 
 TEST(Cli, AFailedRunLeavesAnExistingOutputUntouched) {

@@ -80,6 +80,20 @@ TEST(StandardOutput, NeedsFormatAndAFormatMustAgreeWithAFileName) {
     EXPECT_EQ(readImage(out).width, 640);
 }
 
+// script(1) gives the program a terminal as standard output.
+TEST(StandardOutput, ATerminalIsRefused) {
+    std::string command;
+    for (const std::string& a : test::raytraceCommand({defaultScene, "-", "--format", "png"}))
+        command += "'" + a + "' ";
+    const auto result = test::runProgram("/usr/bin/script", {"-qec", command, "/dev/null"});
+    EXPECT_EQ(result.exitCode, 2) << result.out;
+    EXPECT_NE(result.out.find("raytrace: OUTPUT - writes the image to standard output, which is "
+                              "a terminal"),
+              std::string::npos)
+        << result.out;
+    EXPECT_EQ(result.out.find("PNG"), std::string::npos);  // and no image on it
+}
+
 // `| head -c 10`: head takes the TGA header's first bytes and goes; the image (900 KiB, more
 // than a pipe holds) then meets a closed pipe.
 TEST(StandardOutput, AReaderThatStopsEarlyGivesExitOneAndOneMessage) {
