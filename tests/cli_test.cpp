@@ -206,7 +206,8 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{{defaultScene, "{out}", "--device", "no-such-gpu"}, 2, "no device has that name"},
         Refusal{{"-", "--preview"}, 2, "--preview watches a scene file"},
         Refusal{{defaultScene, "-", "--preview"}, 2, "it takes no `-`"},
-        Refusal{{defaultScene, "{out}", "--format", "jpeg"}, 2, "--format"}),
+        Refusal{{defaultScene, "{out}", "--format", "jpeg"}, 2, "--format"},
+        Refusal{{defaultScene, "--preview", "--format", "png"}, 2, "--format"}),
     [](const testing::TestParamInfo<Refusal>& info) { return "case" + std::to_string(info.index); });
 
 TEST(Cli, AFailedRunLeavesAnExistingOutputUntouched) {

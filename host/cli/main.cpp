@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
                                                      {"png", ImageFormat::png}};
     app.add_option("--format", options.format,
                    "the image format: needed for OUTPUT -; with a file name it must agree "
-                   "with the extension")
+                   "with the extension; not with --preview")
         ->transform(CLI::CheckedTransformer(formats))
         ->option_text("tga|png");
     const std::map<std::string, BackendKind> backends{{"gpu", BackendKind::gpu},
@@ -272,7 +272,8 @@ int main(int argc, char** argv) {
     CLI::Option* preview = app.add_flag(
         "--preview", options.preview,
         "show the render in a window that follows the scene file as it changes (F1: keys); "
-        "not with --stats, --stats-json, --max-memory, --band-rows or --validate-thorough");
+        "not with --stats, --stats-json, --max-memory, --band-rows, --validate-thorough or "
+        "--format");
     app.add_option("--frames", options.frames,
                    "with --preview: render and present N frames, then quit (for tests)")
         ->check(CLI::PositiveNumber)
@@ -295,9 +296,11 @@ int main(int argc, char** argv) {
                    "many seconds (default 1)")
         ->option_text("SECONDS");
     // --max-memory guards the image written to a file; --validate-thorough has been run over
-    // the headless render paths only (tests/validation_test.cpp), not the preview's swapchain.
+    // the headless render paths only (tests/validation_test.cpp), not the preview's swapchain;
+    // the preview saves in the format OUTPUT's extension names.
     for (const char* headlessOnly :
-         {"--stats", "--stats-json", "--max-memory", "--validate-thorough", "--band-rows"})
+         {"--stats", "--stats-json", "--max-memory", "--validate-thorough", "--band-rows",
+          "--format"})
         app.get_option(headlessOnly)->excludes(preview);
     try {
         app.parse(argc, argv);
