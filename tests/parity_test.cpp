@@ -74,11 +74,11 @@ RenderSettings settingsFor(const SamplingCase& c) {
     return settings;
 }
 
-// The notes both backends make: not the GPU's own on its pipeline cache.
+// The notes both backends give: not the GPU's own on its pipeline cache and device quirks.
 std::vector<std::string> sharedNotes(const RenderReport& report) {
     std::vector<std::string> notes;
     for (const std::string& note : report.notes)
-        if (!note.starts_with("pipeline cache")) notes.push_back(note);
+        if (!note.starts_with("pipeline cache") && !note.starts_with("device:")) notes.push_back(note);
     return notes;
 }
 
@@ -93,7 +93,7 @@ TEST_P(SamplingParity, GpuEqualsCpuAndCountsTheSameRays) {
     test::expectParity(gpuImage, cpuImage, scene.source + " " + c.method + " spp " + c.spp);
     EXPECT_EQ(sharedNotes(gpuReport), sharedNotes(cpuReport));
     EXPECT_EQ(gpuReport.tally, cpuReport.tally);  // auto: the same pixels traced in double  // auto: the same pixels traced in double
-    if (test::onLavapipe()) {
+    if (test::onHostCpu()) {
         EXPECT_EQ(gpuReport.primaryRays, cpuReport.primaryRays);
         EXPECT_EQ(gpuReport.refinedPixels, cpuReport.refinedPixels);
     }
@@ -151,6 +151,29 @@ TEST(SamplingParity, SmallTilesAndListChunksGiveTheSameImage) {
             EXPECT_GT(tiledReport.refinedPixels, 970u);  // more than one chunk
         }
     }
+}
+
+// Every sample of a pixel in one invocation (RT_SAMPLE_GRID, the default where a device has no
+// loop limit), forced on here so that it runs on this lavapipe too, whose loop budget it spends
+// like any other loop: the very image and ray count of one dispatch a sample, and of the CPU,
+// for every method, also in tiles smaller than the image.
+TEST(SamplingParity, SamplesInOneInvocationGiveTheSameImage) {
+    const std::unique_ptr<Backend> inOne = makeBackend(
+        {.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 4000, .samplesInOneInvocation = true});
+    const std::unique_ptr<Backend> perDispatch = makeBackend(
+        {.kind = BackendKind::gpu, .validation = true, .samplesInOneInvocation = false});
+    const Scene scene = randomScene({.seed = 11, .spheres = 16, .width = 97, .height = 61});
+    for (const char* method : {"seed", "robust", "double", "auto"})
+        for (const char* spp : {"4", "16"}) {
+            const RenderSettings settings{.method = methodFromName(method), .sampling = samplingFromName(spp)};
+            RenderReport inOneReport, perDispatchReport, cpuReport;
+            const Image image = inOne->render(scene, settings, inOneReport);
+            const std::string what = std::string(method) + ", spp " + spp;
+            EXPECT_EQ(image, perDispatch->render(scene, settings, perDispatchReport)) << what;
+            test::expectParity(image, test::cpu().render(scene, settings, cpuReport), what);
+            EXPECT_EQ(inOneReport.primaryRays, perDispatchReport.primaryRays) << what;
+            EXPECT_EQ(inOneReport.tally, cpuReport.tally) << what;
+        }
 }
 
 }  // namespace
