@@ -18,6 +18,16 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options(-Wno-restrict)
 endif()
 
+# The tutorial's float arithmetic, operation by operation: no multiply-add fusion, so the CPU
+# twin (host/cpu/) rounds exactly as the shader's `precise` operations do. Project-wide, not a
+# usage requirement of one target: the twin's headers (traversal.h, sampling.h, trace.h) are
+# compiled into whatever includes them (the GPU backend's objects, the tests, the bench, the
+# fuzzer), and the same inline function built in two contraction modes in two objects leaves
+# the linker to keep either. A target that forgot to link an INTERFACE target would bring that
+# back silently, so every file of the project gets the flag, the fuzzer's sub-build included.
+# It costs nothing on baseline x86-64 (no FMA to fuse) and keeps the `native` preset's bytes.
+add_compile_options(-ffp-contract=off)
+
 find_package(glm REQUIRED)
 if(RT_FUZZ)
   add_subdirectory(fuzz)
@@ -96,8 +106,9 @@ add_library(raytracer STATIC
   host/image/read_image.cpp
   host/image/write_image.cpp
   host/cpu/seed.cpp
-  host/cpu/cpu_backend.cpp
+  host/cpu/reference.cpp
   host/cpu/trace_pixel.cpp
+  host/cpu/cpu_backend.cpp
   host/cli/stats.cpp
   host/preview/file_watcher.cpp
   host/preview/keys.cpp
@@ -107,9 +118,6 @@ add_library(raytracer STATIC
 target_include_directories(raytracer PUBLIC host shaders)
 target_link_libraries(raytracer PUBLIC glm::glm Vulkan::Headers
                       PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json raytracer_vulkan)
-# The tutorial's float arithmetic, operation by operation: no multiply-add fusion, so the
-# CPU reference rounds exactly as the shader's `precise` operations do.
-target_compile_options(raytracer PRIVATE -ffp-contract=off)
 
 # vulkan_raii.hpp is heavy: it stays inside host/vulkan/, behind a precompiled header; its
 # objects become part of the raytracer library.

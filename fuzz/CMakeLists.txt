@@ -15,5 +15,6 @@ target_include_directories(scene-fuzz PRIVATE ${PROJECT_SOURCE_DIR}/host ${PROJE
 target_link_libraries(scene-fuzz PRIVATE glm::glm)
 # Every finding stops the run: UBSan aborts instead of printing and going on.
 set(RT_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-target_compile_options(scene-fuzz PRIVATE ${RT_FUZZ_FLAGS} -ffp-contract=off)
+# -ffp-contract=off comes from the top-level CMakeLists.txt, as for every target.
+target_compile_options(scene-fuzz PRIVATE ${RT_FUZZ_FLAGS})
 target_link_options(scene-fuzz PRIVATE ${RT_FUZZ_FLAGS})

@@ -5,7 +5,7 @@
 // same scene again when written out by sceneText() and read back. A few pixels of it are then
 // traced on the CPU. Built with ASan and UBSan (fuzz/CMakeLists.txt), so an overflow, a leak
 // or undefined behaviour anywhere on the way is a finding too.
-#include "cpu/pixel.h"
+#include "cpu/trace.h"
 #include "cpu/seed.h"
 #include "base/errors.h"
 #include "scene/parse.h"

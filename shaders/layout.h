@@ -7,18 +7,22 @@
 #define RT_LAYOUT_H
 
 #ifdef __cplusplus
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <cstddef>
 #include <cstdint>
 namespace rt::gpu {
+using uvec2 = glm::uvec2;
 using vec3 = glm::vec3;
 using dvec3 = glm::dvec3;
 using uint = std::uint32_t;
 #define RT_STRUCT(Name) struct alignas(16) Name
 #define RT_STRUCT64(Name) struct alignas(32) Name
+#define RT_SHARED inline
 #else
 #define RT_STRUCT(Name) struct Name
 #define RT_STRUCT64(Name) struct Name
+#define RT_SHARED
 #endif
 
 // Workgroup of 8 x 8 invocations: one pixel (one sample of it) each. 64 fills two 32-wide warps or one
@@ -35,7 +39,7 @@ using uint = std::uint32_t;
 #define RT_BINDING_PIXELS 3
 #define RT_BINDING_PIXEL_LIST 4  // with RT_SAMPLE_LIST: which pixels to trace
 #define RT_BINDING_NODES 5       // the BVH, when the scene has one
-#define RT_NO_PIXEL 0xFFFFFFFFu  // a pixel list entry that stands for nothing: x | y << 16
+#define RT_NO_PIXEL 0xFFFFFFFFu  // a pixel list entry that stands for nothing (packPosition below)
 #define RT_BINDING_COUNTERS 6
 #define RT_BINDING_SUMS 7
 #define RT_BINDING_PROBE_COUNTS 0  // shaders/probe_loop_limit.comp: its one buffer
@@ -69,6 +73,24 @@ using uint = std::uint32_t;
 // on scenes/ and scenes/stress/ (docs/accuracy.md): `auto` has no bad pixel for margins down to
 // 0.1 and first fails at 0.01; 1, the bound itself, keeps a factor of 10.
 #define RT_ERROR_MARGIN 1
+
+// The tutorial's constants, as float literals that GLSL and C++ both read as floats: its
+// primary rays start at z = -1000 and give up at t = 2000, a root must lie beyond 0.1, and a
+// ray that met nothing has t = FLT_MAX.
+#define RT_SEED_START_Z (-1000.0f)
+#define RT_SEED_FAR 2000.0f
+#define RT_SEED_EPSILON 0.1f
+#define RT_FLOAT_MAX 3.402823466e38f
+
+// Encodings the host writes and the kernels read, written once for both languages (on the C++
+// side they are inline functions of rt::gpu). A pixel of a pixel list is x | y << 16 (images
+// are at most 65535 wide; RT_NO_PIXEL is no pixel); a BVH leaf is first << 4 | count, its
+// first sphere and how many (1 ... 15: host/accel/bvh.h's bvhMaxLeafSize fits).
+RT_SHARED uint packPosition(uint x, uint y) { return x | (y << 16); }
+RT_SHARED uvec2 unpackPosition(uint position) { return uvec2(position & 0xFFFFu, position >> 16); }
+RT_SHARED uint packLeaf(uint first, uint count) { return (first << 4) | count; }
+RT_SHARED uint leafFirst(uint leaf) { return leaf >> 4; }
+RT_SHARED uint leafCount(uint leaf) { return leaf & 15u; }
 
 // `order` is the sphere's index in the scene file: with a BVH the buffer holds the spheres in
 // leaf order, and ties between equal hits still go to the lowest index of the file.
@@ -124,7 +146,7 @@ RT_STRUCT64(GpuLightF64) {
 // A BVH node, in the depth-first order of host/accel/bvh.h. Its box is grown beyond its spheres
 // by what rounding can move their hits (host/scene/acceleration.cpp), so no sphere a brute-force
 // loop would find is ever culled. An inner node's first child is the next node; `skip` is the
-// node after its subtree; a leaf has `leaf` = first << 4 | count (count 1 ... 15).
+// node after its subtree; a leaf has `leaf` = packLeaf(first, count) (above).
 RT_STRUCT(GpuNode) {
     vec3 lo;
     uint skip;
@@ -224,4 +246,5 @@ static_assert(sizeof(PushConstants) == 80 && offsetof(PushConstants, sceneExtent
 
 #undef RT_STRUCT
 #undef RT_STRUCT64
+#undef RT_SHARED
 #endif

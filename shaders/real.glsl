@@ -17,7 +17,7 @@
 #define REAL float
 #define VEC3 vec3
 #define REAL_ROUNDOFF 5.9604644775390625e-8  // 2^-24: half the gap between 1 and the next float
-#define REAL_MAX 3.402823466e38
+#define REAL_MAX RT_FLOAT_MAX
 #define SPHERE_T GpuSphere
 #define MATERIAL_T GpuMaterial
 #define LIGHT_T GpuLight

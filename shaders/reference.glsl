@@ -3,7 +3,7 @@
 // in front of every sphere (z = 0 in the host's rebased frame) with no far limit; no epsilon,
 // the sphere a ray leaves is excluded exactly instead; reflections are followed until what is
 // left cannot change the 8-bit result. Written once for float (`robust`) and double (`double`,
-// the reference itself); the CPU twin is host/cpu/reference.h.
+// the reference itself); the CPU twin is host/cpu/reference.h and reference.cpp.
 //
 // Alongside, every ray carries a first-order bound of its rounding error (of its origin and of
 // its direction), and every root one of its own. Where a decision (hit or miss, which sphere is
@@ -135,7 +135,7 @@ void closestHit(RayR ray, int leaving, bool leavingInside, out HitR hit, out boo
     const float margin = rayMargin(ray);
     const vec3 origin = vec3(ray.origin), inverseDir = safeInverse(vec3(ray.dir));
     uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, origin, inverseDir, -margin, 3.402823466e38, margin, first, count))
+    while (spend() && nextLeaf(node, origin, inverseDir, -margin, RT_FLOAT_MAX, margin, first, count))
         for (uint k = first; spend() && k < first + count; ++k)
             considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, hit, hitOrder,
                         nearestOther, doubt);
@@ -214,16 +214,11 @@ VEC3 directLight(VEC3 point, REAL pointError, VEC3 n, REAL nError, int sphere, M
     return colour;
 }
 
-uint byteOf(REAL c) {
-    precise REAL scaled = c * REAL(255);
-    return scaled > REAL(0) ? uint(min(scaled, REAL(255))) : 0u;
-}
-
 // True when nothing later bounces can add (at most `remaining`) changes any channel's byte.
 bool settled(VEC3 colour, VEC3 remaining) {
     for (int c = 0; spend() && c < 3; ++c) {
         precise REAL upper = colour[c] + remaining[c];
-        if (byteOf(colour[c]) != byteOf(upper)) return false;
+        if (toByte(colour[c]) != toByte(upper)) return false;
     }
     return true;
 }

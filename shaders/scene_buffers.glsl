@@ -73,14 +73,4 @@ GpuNode nodeAt(uint i) {
     return GpuNode(lo.xyz, floatBitsToUint(lo.w), hi.xyz, floatBitsToUint(hi.w));
 }
 
-// Where a ray (origin, 1 / direction) enters and leaves a node's box grown by `margin`; it
-// misses when entry > exit. Directions have no zero component (the host and the kernels
-// replace one by a tiny value), so no 0 * infinity appears.
-vec2 boxSpan(GpuNode node, vec3 origin, vec3 inverseDir, float margin) {
-    const vec3 a = (node.lo - vec3(margin) - origin) * inverseDir;
-    const vec3 b = (node.hi + vec3(margin) - origin) * inverseDir;
-    const vec3 near = min(a, b), far = max(a, b);
-    return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
-}
-
 #endif

@@ -15,21 +15,20 @@ float dotSeed(vec3 a, vec3 b) {
     return d;
 }
 
-#define SEED_NO_HIT 3.402823466e38
-
 // The root the tutorial's hitSphere keeps, naive discriminant and all: t0 if it lies beyond
-// 0.1, else t1 if that does; its `t0 < t` test is the caller's. (An out parameter, not a
-// return value: glslang 12 crashes tracing `precise` back through a returned root.)
+// RT_SEED_EPSILON, else t1 if that does, else RT_FLOAT_MAX; its `t0 < t` test is the caller's.
+// (An out parameter, not a return value: glslang 12 crashes tracing `precise` back through a
+// returned root.)
 void seedRoot(Ray r, GpuSphere s, out float root) {
     precise vec3 dist = s.center - r.start;
     precise float B = dotSeed(r.dir, dist);
     precise float D = B * B - dotSeed(dist, dist) + s.radius * s.radius;
-    root = SEED_NO_HIT;
+    root = RT_FLOAT_MAX;
     if (D < 0.0) return;
     precise float t0 = B - sqrt(D);
     precise float t1 = B + sqrt(D);
-    if (t0 > 0.1) root = t0;
-    else if (t1 > 0.1) root = t1;
+    if (t0 > RT_SEED_EPSILON) root = t0;
+    else if (t1 > RT_SEED_EPSILON) root = t1;
 }
 
 // The tutorial's hitSphere: the root, if nearer than t, which it then lowers.
@@ -49,7 +48,7 @@ void closestSphere(Ray r, inout float t, out int closest) {
     uint closestOrder = 0u;
     const vec3 inverseDir = safeInverse(r.dir);
     uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, r.start, inverseDir, 0.1, t, 0.0, first, count)) {
+    while (spend() && nextLeaf(node, r.start, inverseDir, RT_SEED_EPSILON, t, 0.0, first, count)) {
         for (uint k = first; spend() && k < first + count; ++k) {
             const GpuSphere s = sphereAt(k);
             float root;
@@ -66,7 +65,7 @@ void closestSphere(Ray r, inout float t, out int closest) {
 bool inShadow(Ray lightRay, float t) {
     const vec3 inverseDir = safeInverse(lightRay.dir);
     uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, lightRay.start, inverseDir, 0.1, t, 0.0, first, count))
+    while (spend() && nextLeaf(node, lightRay.start, inverseDir, RT_SEED_EPSILON, t, 0.0, first, count))
         for (uint k = first; spend() && k < first + count; ++k)
             if (hitSphere(lightRay, sphereAt(k), t)) return true;
     return false;
@@ -77,9 +76,9 @@ vec3 traceSeed(vec2 pixel) {
     precise vec3 colour = vec3(0.0);
     precise float coef = 1.0;
     int level = 0;
-    Ray viewRay = Ray(vec3(pixel, -1000.0), vec3(0.0, 0.0, 1.0));
+    Ray viewRay = Ray(vec3(pixel, RT_SEED_START_Z), vec3(0.0, 0.0, 1.0));
     do {
-        precise float t = 2000.0;
+        precise float t = RT_SEED_FAR;
         int currentSphere;
         closestSphere(viewRay, t, currentSphere);
         if (currentSphere == -1) break;

@@ -2,7 +2,8 @@
 // One invocation traces one sample of one item (a pixel of the tile, or of a pixel list)
 // through the whole reflection loop and adds it to the item's sum; the host dispatches sample
 // after sample (host/vulkan/gpu_backend.cpp). Built once per method: RT_METHOD_SEED (the
-// tutorial), RT_METHOD_REFERENCE (in float, or in double with RT_FLOAT64).
+// tutorial), RT_METHOD_REFERENCE (in float, or in double with RT_FLOAT64). The CPU twin is
+// host/cpu/trace.h, function for function.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 
@@ -24,14 +25,7 @@ layout(local_size_x = RT_WORKGROUP_SIZE_X, local_size_y = RT_WORKGROUP_SIZE_Y) i
 #error "build trace.comp with RT_METHOD_SEED or RT_METHOD_REFERENCE"
 #endif
 
-// The tutorial's naive saturation, min(c * 255, 255) truncated to a byte. The test for > 0
-// only keeps a negative or NaN value from being undefined; no tutorial value changes.
-uint toByte(REAL c) {
-    precise REAL scaled = c * REAL(255);
-    return scaled > REAL(0) ? uint(min(scaled, REAL(255))) : 0u;
-}
-
-// RGB in the low three bytes; the kernel's RT_FLAG_... bits in the alpha byte.
+// RGB (sampling.glsl's toByte) in the low three bytes; the kernel's RT_FLAG_... bits in the alpha byte.
 uint packPixel(VEC3 colour, uint flags) {
     return toByte(colour.r) | (toByte(colour.g) << 8) | (toByte(colour.b) << 16) | (flags << 24);
 }
@@ -96,7 +90,7 @@ void main() {
         // The list is laid out as a tile; entries past its end hold RT_NO_PIXEL.
         const uint packed = pixelList[item];
         if (packed == RT_NO_PIXEL) return;
-        pixel = uvec2(packed & 0xFFFFu, packed >> 16);
+        pixel = unpackPosition(packed);
     }
     if (hasFlag(RT_SAMPLE_RESOLVE)) {
         pixels[item] = averagePixel(sums[item]);

@@ -12,6 +12,16 @@ vec3 safeInverse(vec3 d) {
     return vec3(1.0) / mix(min(d, -tiny), max(d, tiny), greaterThanEqual(d, vec3(0.0)));
 }
 
+// Where a ray (origin, 1 / direction) enters and leaves a node's box grown by `margin`; it
+// misses when entry > exit. Directions have no zero component (safeInverse above replaces
+// one by a tiny value), so no 0 * infinity appears.
+vec2 boxSpan(GpuNode node, vec3 origin, vec3 inverseDir, float margin) {
+    const vec3 a = (node.lo - vec3(margin) - origin) * inverseDir;
+    const vec3 b = (node.hi + vec3(margin) - origin) * inverseDir;
+    const vec3 near = min(a, b), far = max(a, b);
+    return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
+}
+
 // Steps `node` to the next leaf whose box, grown by `margin`, the ray meets somewhere in
 // [low, high]; false when the walk is over. Without a BVH the first call returns every sphere.
 bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float high, float margin,
@@ -31,8 +41,8 @@ bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float hi
         } else if (n.leaf == 0u) {
             ++node;
         } else {
-            first = n.leaf >> 4;
-            count = n.leaf & 15u;
+            first = leafFirst(n.leaf);
+            count = leafCount(n.leaf);
             node = n.skip;
             return true;
         }

@@ -1,7 +1,7 @@
 // host/cpu/reference.h (and shaders/reference.glsl through the GPU backend): the exact rules of
 // the reference semantics, against answers worked out by hand.
-#include "cpu/pixel.h"
 #include "cpu/reference.h"
+#include "cpu/sampling.h"
 #include "cpu/seed.h"
 #include "support.h"
 

@@ -2,7 +2,7 @@
 // known without the program: the tutorial's single ray, the area of a disc inside a pixel, the
 // ray count of a scene without edges.
 #include "cpu/sampling.h"
-#include "cpu/pixel.h"
+#include "cpu/trace.h"
 #include "cpu/seed.h"
 #include "base/errors.h"
 #include "scene/parse.h"

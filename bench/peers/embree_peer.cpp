@@ -1,6 +1,6 @@
 #include "peers/embree_peer.h"
 
-#include "cpu/pixel.h"
+#include "cpu/trace.h"
 #include "base/errors.h"
 #include "scene/prepare.h"
 

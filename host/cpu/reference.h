@@ -1,18 +1,17 @@
 // The reference semantics on the CPU: the twin of shaders/reference.glsl, function for function
 // and name for name, for Real = float (`robust`) and Real = double (`double`, the reference).
 // Built with -ffp-contract=off, so each operation rounds as the shader's `precise` ones do,
-// the error bounds included: both backends flag the same pixels as uncertain.
+// the error bounds included: both backends flag the same pixels as uncertain. Defined and
+// instantiated once, for float and double, in reference.cpp: one contraction mode each.
 #pragma once
 
 #include "layout.h"
-#include "cpu/traversal.h"
 #include "scene/prepare.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include <algorithm>
-#include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace rt::cpu {
@@ -49,211 +48,27 @@ struct Reference {
         bool grazing;  // so close to the silhouette that hit or miss could go either way
     };
 
-    static Real dotR(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-
-    static Vec3 normalizeR(Vec3 v) { return (Real(1) / std::sqrt(dotR(v, v))) * v; }
-
-    static Real sizeR(Vec3 v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z); }
-
-    static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots) {
-        const Real u = roundoff;
-        const Vec3 f = ray.origin - s.center;
-        const Real b = dotR(f, ray.dir);
-        const Vec3 l = f - b * ray.dir;
-        const Real offAxis = std::sqrt(dotR(l, l));
-        const Real fSize = sizeR(f);
-        const Real fError = ray.originError + u * (sizeR(ray.origin) + sizeR(s.center));
-        const Real offError = fError + std::abs(b) * ray.dirError + Real(2) * u * (fSize + offAxis);
-        roots.hit = offAxis <= s.radius;
-        roots.grazing = std::abs(offAxis - s.radius) <= errorMargin * (offError + u * s.radius);
-        if (!roots.hit) {
-            roots.tNear = -b;
-            roots.tFar = -b;
-            roots.tError = offError;
-            return roots.grazing;
-        }
-        const Real halfChord = std::sqrt((s.radius - offAxis) * (s.radius + offAxis));
-        const Real distance = std::sqrt(dotR(f, f));
-        const Real c = (distance - s.radius) * (distance + s.radius);
-        if (b < Real(0)) {
-            roots.tFar = halfChord - b;
-            roots.tNear = c / roots.tFar;
-        } else {
-            roots.tNear = -b - halfChord;
-            roots.tFar = c / roots.tNear;
-        }
-        const Real reach = std::max(std::abs(roots.tNear), std::abs(roots.tFar));
-        const Real displacement = fError + reach * ray.dirError + Real(2) * u * (fSize + reach);
-        roots.tError = displacement * s.radius / std::max(halfChord, u * s.radius);
-        return true;
-    }
-
+    static Real dotR(Vec3 a, Vec3 b);
+    static Vec3 normalizeR(Vec3 v);
+    static Real sizeR(Vec3 v);
+    static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots);
     static void considerHit(const RayR& ray, int i, const Sphere& s, int leaving,
                             bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
-                            Real& nearestOther, bool& doubt) {
-        if (i == leaving && !leavingInside) return;
-        RootsR roots;
-        if (!sphereRoots(ray, s, roots)) return;
-        const Real margin = errorMargin * roots.tError;
-        const bool inside = i == leaving || roots.tNear <= Real(0);
-        const Real t = inside ? roots.tFar : roots.tNear;
-        if (t + margin <= Real(0)) return;
-        if (t <= margin || (i != leaving && std::abs(roots.tNear) <= margin)) doubt = true;
-        if (roots.grazing) nearestOther = std::min(nearestOther, t - margin);
-        if (!roots.hit || t <= Real(0)) return;
-        if (hit.sphere < 0 || t < hit.t || (t == hit.t && s.order < hitOrder)) {
-            if (hit.sphere >= 0)
-                nearestOther = std::min(nearestOther, hit.t - errorMargin * hit.tError);
-            hit = HitR{i, t, roots.tError, inside};
-            hitOrder = s.order;
-        } else {
-            nearestOther = std::min(nearestOther, t - margin);
-        }
-    }
-
-    static float rayMargin(const Buffers& scene, const RayR& ray) {
-        return float(errorMargin * (ray.originError + Real(scene.sceneExtent) * ray.dirError));
-    }
-
+                            Real& nearestOther, bool& doubt);
+    static float rayMargin(const Buffers& scene, const RayR& ray);
     static void closestHit(const Buffers& scene, const RayR& ray, int leaving, bool leavingInside,
-                           HitR& hit, bool& doubt) {
-        doubt = false;
-        hit = HitR{};
-        std::uint32_t hitOrder = 0;
-        Real nearestOther = realMax;
-        const float margin = rayMargin(scene, ray);
-        const glm::vec3 origin(ray.origin), inverseDir = safeInverse(glm::vec3(ray.dir));
-        std::uint32_t node = 0, first, count;
-        while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
-                        -margin, 3.402823466e38f, margin, first, count))
-            for (std::uint32_t k = first; k < first + count; ++k)
-                considerHit(ray, int(k), scene.spheres[k], leaving, leavingInside, hit, hitOrder,
-                            nearestOther, doubt);
-        const Real reach = hit.sphere < 0 ? realMax : hit.t + errorMargin * hit.tError;
-        if (nearestOther < reach) doubt = true;
-    }
-
+                           HitR& hit, bool& doubt);
     static bool occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
-                         Real distanceError, int leaving, bool& doubt) {
-        doubt = false;
-        bool blocked = false;
-        const float margin = rayMargin(scene, shadowRay);
-        const glm::vec3 origin(shadowRay.origin), inverseDir = safeInverse(glm::vec3(shadowRay.dir));
-        std::uint32_t node = 0, first, count;
-        while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
-                        -margin, float(lightDistance) + margin, margin, first, count)) {
-            for (std::uint32_t k = first; k < first + count; ++k) {
-                if (int(k) == leaving) continue;
-                RootsR roots;
-                if (!sphereRoots(shadowRay, scene.spheres[k], roots)) continue;
-                const Real rootMargin = errorMargin * (roots.tError + distanceError);
-                const bool nearRoot = roots.tNear > Real(0) && roots.tNear < lightDistance;
-                const bool farRoot = roots.tFar > Real(0) && roots.tFar < lightDistance;
-                const bool close = roots.grazing || std::abs(roots.tNear) <= rootMargin ||
-                                   std::abs(roots.tFar) <= rootMargin ||
-                                   std::abs(roots.tNear - lightDistance) <= rootMargin ||
-                                   std::abs(roots.tFar - lightDistance) <= rootMargin;
-                if (roots.hit && (nearRoot || farRoot)) {
-                    if (!close) {
-                        doubt = false;
-                        return true;
-                    }
-                    blocked = true;
-                    doubt = true;
-                } else if (close && roots.tFar > -rootMargin &&
-                           roots.tNear < lightDistance + rootMargin) {
-                    doubt = true;
-                }
-            }
-        }
-        return blocked;
-    }
-
-    static Real maxChannel(Vec3 c) {
-        return std::max(std::max(std::abs(c.r), std::abs(c.g)), std::abs(c.b));
-    }
-
+                         Real distanceError, int leaving, bool& doubt);
+    static Real maxChannel(Vec3 c);
     static Vec3 directLight(const Buffers& scene, Vec3 point, Real pointError, Vec3 n,
                             Real nError, int sphere, const Material& m, Real coef,
-                            Real& colourError, bool& uncertain) {
-        const Real u = roundoff;
-        Vec3 colour(Real(0));
-        for (const Light& light : scene.lights) {
-            const Vec3 toLight = light.position - point;
-            if (dotR(n, toLight) <= Real(0)) continue;
-            const Real lightDistance = std::sqrt(dotR(toLight, toLight));
-            const Vec3 lightDir = (Real(1) / lightDistance) * toLight;
-            const Real toLightError = pointError + u * (sizeR(light.position) + sizeR(point));
-            const Real dirError = toLightError / lightDistance + Real(2) * u;
-            const Real strongest = coef * maxChannel(light.intensity * m.diffuse);
-            const RayR shadowRay{point, lightDir, pointError, dirError};
-            bool doubt;
-            const bool shadowed = occluded(scene, shadowRay, lightDistance,
-                                           toLightError + u * lightDistance, sphere, doubt);
-            if (doubt && strongest * Real(255) >= Real(1)) uncertain = true;
-            if (!shadowed) {
-                const Real lambert = dotR(lightDir, n) * coef;
-                colour += lambert * light.intensity * m.diffuse;
-                colourError += strongest * (dirError + nError + Real(4) * u);
-            }
-        }
-        return colour;
-    }
-
-    static unsigned byteOf(Real c) {
-        const Real scaled = c * Real(255);
-        return scaled > Real(0) ? unsigned(std::min(scaled, Real(255))) : 0u;
-    }
-
-    static bool settled(Vec3 colour, Vec3 remaining) {
-        for (int c = 0; c < 3; ++c) {
-            const Real upper = colour[c] + remaining[c];
-            if (byteOf(colour[c]) != byteOf(upper)) return false;
-        }
-        return true;
-    }
-
-    static Vec3 traceReference(const Buffers& scene, glm::vec2 position, unsigned& flags) {
-        const Real u = roundoff;
-        Vec3 colour(Real(0));
-        Real coef = Real(1);
-        RayR ray{Vec3(Real(position.x), Real(position.y), Real(0)), Vec3(Real(0), Real(0), Real(1)),
-                 Real(0), Real(0)};
-        int leaving = -1;
-        bool leavingInside = false;
-        bool uncertain = false;
-        Real colourError = Real(0);
-        unsigned bounce;
-        for (bounce = 0; bounce < scene.maxBounces; ++bounce) {
-            HitR hit;
-            bool doubt;
-            closestHit(scene, ray, leaving, leavingInside, hit, doubt);
-            if (doubt && coef * maxChannel(Vec3(scene.remainingBound)) * Real(255) >= Real(1))
-                uncertain = true;
-            if (hit.sphere < 0) break;
-
-            const Sphere& s = scene.spheres[std::size_t(hit.sphere)];
-            const Vec3 point = ray.origin + hit.t * ray.dir;
-            const Vec3 n = normalizeR(point - s.center);
-            const Real pointError = hit.tError + u * sizeR(point);
-            const Real nError =
-                (pointError + u * (sizeR(point) + sizeR(s.center))) / s.radius + Real(2) * u;
-            const Material& m = scene.materials[s.materialId];
-            colour += directLight(scene, point, pointError, n, nError, hit.sphere, m, coef,
-                                  colourError, uncertain);
-
-            coef *= m.reflection;
-            if (coef <= Real(0) || settled(colour, coef * Vec3(scene.remainingBound))) break;
-            const Real reflet = Real(2) * dotR(ray.dir, n);
-            const Real dirError = ray.dirError + Real(2) * nError + Real(6) * u;
-            ray = RayR{point, normalizeR(ray.dir - reflet * n), pointError, dirError};
-            leaving = hit.sphere;
-            leavingInside = hit.inside;
-        }
-        flags = bounce == scene.maxBounces ? RT_FLAG_BOUNCE_CAP : 0u;
-        if (uncertain || errorMargin * colourError * Real(255) >= Real(1)) flags |= RT_FLAG_UNCERTAIN;
-        return colour;
-    }
+                            Real& colourError, bool& uncertain);
+    static bool settled(Vec3 colour, Vec3 remaining);
+    static Vec3 traceReference(const Buffers& scene, glm::vec2 position, unsigned& flags);
 };
+
+extern template struct Reference<float>;
+extern template struct Reference<double>;
 
 }  // namespace rt::cpu

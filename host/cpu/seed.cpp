@@ -12,13 +12,13 @@ void seedRoot(const Ray& r, const gpu::GpuSphere& s, float& root) {
     const glm::vec3 dist = s.center - r.start;
     const float B = dotSeed(r.dir, dist);
     const float D = B * B - dotSeed(dist, dist) + s.radius * s.radius;
-    root = seedNoHit;
+    root = RT_FLOAT_MAX;
     if (D < 0.0f) return;
     const float t0 = B - std::sqrt(D);
     const float t1 = B + std::sqrt(D);
-    if (t0 > 0.1f)
+    if (t0 > RT_SEED_EPSILON)
         root = t0;
-    else if (t1 > 0.1f)
+    else if (t1 > RT_SEED_EPSILON)
         root = t1;
 }
 
@@ -36,7 +36,7 @@ void closestSphere(const SceneBuffers& scene, const Ray& r, float& t, int& close
     const glm::vec3 inverseDir = safeInverse(r.dir);
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, r.start, inverseDir,
-                    0.1f, t, 0.0f, first, count)) {
+                    RT_SEED_EPSILON, t, 0.0f, first, count)) {
         for (std::uint32_t k = first; k < first + count; ++k) {
             const gpu::GpuSphere& s = scene.spheres[k];
             float root;
@@ -54,7 +54,7 @@ bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t) {
     const glm::vec3 inverseDir = safeInverse(lightRay.dir);
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, lightRay.start,
-                    inverseDir, 0.1f, t, 0.0f, first, count))
+                    inverseDir, RT_SEED_EPSILON, t, 0.0f, first, count))
         for (std::uint32_t k = first; k < first + count; ++k)
             if (hitSphere(lightRay, scene.spheres[k], t)) return true;
     return false;
@@ -64,9 +64,9 @@ glm::vec3 traceSeed(const SceneBuffers& scene, glm::vec2 pixel) {
     glm::vec3 colour(0.0f);
     float coef = 1.0f;
     int level = 0;
-    Ray viewRay{glm::vec3(pixel, -1000.0f), glm::vec3(0.0f, 0.0f, 1.0f)};
+    Ray viewRay{glm::vec3(pixel, RT_SEED_START_Z), glm::vec3(0.0f, 0.0f, 1.0f)};
     do {
-        float t = 2000.0f;
+        float t = RT_SEED_FAR;
         int currentSphere;
         closestSphere(scene, viewRay, t, currentSphere);
         if (currentSphere == -1) break;

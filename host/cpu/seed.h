@@ -15,8 +15,6 @@ struct Ray {
     glm::vec3 dir;
 };
 
-inline constexpr float seedNoHit = 3.402823466e38f;
-
 float dotSeed(glm::vec3 a, glm::vec3 b);
 void seedRoot(const Ray& r, const gpu::GpuSphere& s, float& root);
 bool hitSphere(const Ray& r, const gpu::GpuSphere& s, float& t);

@@ -1,23 +1,50 @@
-// The CPU pixel functions of host/render/variant.h's rows.
-#include "cpu/trace_pixel.h"
-
+// The CPU pixel functions of host/render/variant.h's rows: one pixel, all its samples
+// (host/render/supersampling.h) through the variant's traceSample, summed as trace.comp sums
+// them (host/cpu/trace.h). One row a kernel build of trace.comp; compiled here once, so each
+// exists in one contraction mode.
+#include "cpu/reference.h"
+#include "cpu/seed.h"
+#include "cpu/trace.h"
 #include "render/variant.h"
 
 namespace rt {
 
+namespace {
+
+template <class Real>
+cpu::PixelResult resultOf(const cpu::SampleSum<Real>& s) {
+    const cpu::PackedPixel average = cpu::averagePixel(s);
+    return {average.rgb, average.flags, s.samples};
+}
+
+template <class Real>
+cpu::PixelResult referencePixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
+                                const SampleLevels& levels, float threshold) {
+    const auto traceSample = [&](glm::vec2 position, unsigned& flags) {
+        return cpu::Reference<Real>::traceReference(buffers, position, flags);
+    };
+    return resultOf(cpu::samplePixel<Real>(traceSample, pixel, levels, threshold));
+}
+
+}  // namespace
+
 cpu::PixelResult VariantRow<Variant::seed>::pixel(const SceneBuffers& buffers, glm::uvec2 pixel,
                                                   const SampleLevels& levels, float threshold) {
-    return cpu::seedPixel(buffers, pixel, levels, threshold);
+    const auto traceSample = [&](glm::vec2 position, unsigned& flags) {
+        flags = 0;
+        return cpu::traceSeed(buffers, position);
+    };
+    return resultOf(cpu::samplePixel<float>(traceSample, pixel, levels, threshold));
 }
 
 cpu::PixelResult VariantRow<Variant::robust>::pixel(const SceneBuffers& buffers, glm::uvec2 pixel,
                                                     const SampleLevels& levels, float threshold) {
-    return cpu::referencePixel(buffers, pixel, levels, threshold);
+    return referencePixel(buffers, pixel, levels, threshold);
 }
 
 cpu::PixelResult VariantRow<Variant::float64>::pixel(const SceneBuffers64& buffers, glm::uvec2 pixel,
                                                      const SampleLevels& levels, float threshold) {
-    return cpu::referencePixel(buffers, pixel, levels, threshold);
+    return referencePixel(buffers, pixel, levels, threshold);
 }
 
 }  // namespace rt

@@ -1,4 +1,5 @@
-// The twin of shaders/traversal.glsl: which spheres a ray must be tested against.
+// The twin of shaders/traversal.glsl: which spheres a ray must be tested against. Inline, for
+// the loops of seed.cpp and reference.cpp, the two files that include it.
 #pragma once
 
 #include "layout.h"
@@ -44,8 +45,8 @@ inline bool nextLeaf(std::span<const gpu::GpuNode> nodes, std::uint32_t sphereCo
         } else if (n.leaf == 0) {
             ++node;
         } else {
-            first = n.leaf >> 4;
-            count = n.leaf & 15u;
+            first = gpu::leafFirst(n.leaf);
+            count = gpu::leafCount(n.leaf);
             node = n.skip;
             return true;
         }

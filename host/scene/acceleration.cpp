@@ -81,10 +81,12 @@ double VariantRow<Variant::float64>::boxGrowth(double radius, const SceneExtent&
     return referenceGrowth(doubleRoundoff, radius, e);
 }
 
+static_assert(bvhMaxLeafSize <= 15, "a leaf's count has 4 bits: shaders/layout.h's packLeaf");
+
 template <class Real>
 void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
     // Seed's primary rays start at the tutorial's z; the reference frame puts them at 0.
-    const double startZ = variant == Variant::seed ? -1000.0 : 0.0;
+    const double startZ = variant == Variant::seed ? double(RT_SEED_START_Z) : 0.0;
     const SceneExtent extent = extentOf(buffers, startZ);
     const auto growth = visitVariant(variant, [](auto row) { return &decltype(row)::boxGrowth; });
     buffers.sceneExtent = up(extent.size);
@@ -104,7 +106,7 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
             .lo = {down(n.bounds.lo.x), down(n.bounds.lo.y), down(n.bounds.lo.z)},
             .skip = n.skip,
             .hi = {up(n.bounds.hi.x), up(n.bounds.hi.y), up(n.bounds.hi.z)},
-            .leaf = n.count == 0 ? 0u : (n.first << 4) | n.count,
+            .leaf = n.count == 0 ? 0u : gpu::packLeaf(n.first, n.count),
         });
 }
 

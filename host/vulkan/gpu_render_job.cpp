@@ -37,9 +37,9 @@ Rgb8 rgbOf(std::uint32_t pixel) {
 
 std::uint8_t flagsOf(std::uint32_t pixel) { return std::uint8_t(pixel >> 24); }
 
-std::uint32_t packPosition(unsigned x, unsigned y) { return x | (y << 16); }
+std::uint32_t packPosition(unsigned x, unsigned y) { return gpu::packPosition(x, y); }
 
-glm::uvec2 unpackPosition(std::uint32_t position) { return {position & 0xFFFFu, position >> 16}; }
+glm::uvec2 unpackPosition(std::uint32_t position) { return gpu::unpackPosition(position); }
 
 std::size_t samplesIn(const SampleLevels& levels) {
     std::size_t samples = 0;

@@ -1,0 +1,92 @@
+// The twin of shaders/trace.comp, function for function: a sample traced and added to its
+// pixel's sum, the spread of the samples so far, the average packed with the flags. The kernel
+// is built once per method, and its traceSample() is that method; here samplePixel() takes the
+// method's traceSample as an argument (host/cpu/trace_pixel.cpp gives one per variant). The
+// host's loop of dispatches, sample after sample in the order of host/render/supersampling.h,
+// is samplePixel()'s loop, so every sum rounds as the kernel's does.
+#pragma once
+
+#include "cpu/sampling.h"
+#include "image/image.h"
+#include "render/supersampling.h"
+
+#include <cstdint>
+#include <glm/common.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace rt::cpu {
+
+// A colour's three bytes: packPixel's RGB.
+template <class Real>
+Rgb8 toRgb8(glm::vec<3, Real> colour) {
+    return {toByte(colour.r), toByte(colour.g), toByte(colour.b)};
+}
+
+// What trace.comp's packPixel puts in one uint: RGB and the RT_FLAG_... bits.
+struct PackedPixel {
+    Rgb8 rgb;
+    std::uint8_t flags = 0;
+};
+
+template <class Real>
+PackedPixel packPixel(glm::vec<3, Real> colour, unsigned flags) {
+    return {toRgb8(colour), std::uint8_t(flags)};
+}
+
+// A pixel's samples so far, in the kernel's precision: shaders/layout.h's GpuSampleSum.
+template <class Real>
+struct SampleSum {
+    glm::vec<3, Real> sum{Real(0)}, low{Real(0)}, high{Real(0)};
+    unsigned samples = 0;
+    unsigned flags = 0;  // RT_FLAG_... of any sample
+};
+
+template <class Real>
+bool samplesAgree(const SampleSum<Real>& s, float threshold) {
+    const glm::vec<3, Real> spread = s.high - s.low;
+    const Real t = Real(threshold);
+    return spread.r <= t && spread.g <= t && spread.b <= t;
+}
+
+// The kernel's first sample is RT_SAMPLE_FIRST's dispatch; here the sum's first.
+template <class Real>
+void addSample(SampleSum<Real>& s, glm::vec<3, Real> colour, unsigned flags) {
+    if (s.samples == 0) {
+        s.sum = colour;
+        s.samples = 1;
+        s.flags = flags;
+        s.low = s.high = sampleSteps(colour);
+    } else {
+        s.sum = s.sum + colour;
+        s.samples += 1;
+        s.flags |= flags;
+        s.low = glm::min(s.low, sampleSteps(colour));
+        s.high = glm::max(s.high, sampleSteps(colour));
+    }
+}
+
+template <class Real>
+PackedPixel averagePixel(const SampleSum<Real>& s) {
+    return packPixel(s.sum / Real(s.samples), s.flags);
+}
+
+// A pixel's samples level by level (host/render/supersampling.h) through one method's
+// traceSample(position, flags): the dispatches of trace.comp's main(), the last level only
+// where the samples so far do not agree (RT_SAMPLE_UNSETTLED).
+template <class Real, class TraceSample>
+SampleSum<Real> samplePixel(const TraceSample& traceSample, glm::uvec2 pixel,
+                            const SampleLevels& levels, float threshold) {
+    SampleSum<Real> s;
+    for (std::size_t level = 0; level < levels.size(); ++level) {
+        if (level > 0 && level + 1 == levels.size() && samplesAgree(s, threshold)) break;
+        for (const SampleCell& cell : levels[level]) {
+            unsigned flags = 0;
+            const glm::vec<3, Real> colour = traceSample(samplePosition(pixel, cell), flags);
+            addSample(s, colour, flags);
+        }
+    }
+    return s;
+}
+
+}  // namespace rt::cpu
