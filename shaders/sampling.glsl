@@ -23,12 +23,12 @@ REAL sampleStep(REAL c) {
     return scaled > REAL(0) ? min(scaled, REAL(255)) : REAL(0);
 }
 
-// The tutorial's 8-bit value of a channel: its step, truncated. What a pixel holds
-// (trace.comp's packPixel) and what the reference methods settle on (reference.glsl).
-uint toByte(REAL c) { return uint(sampleStep(c)); }
-
 VEC3 sampleSteps(VEC3 colour) {
     return VEC3(sampleStep(colour.r), sampleStep(colour.g), sampleStep(colour.b));
 }
+
+// The tutorial's 8-bit value of a channel: its step, truncated. What a pixel holds
+// (trace.comp's packPixel) and what the reference methods settle on (reference.glsl).
+uint toByte(REAL c) { return uint(sampleStep(c)); }
 
 #endif

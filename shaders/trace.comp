@@ -25,7 +25,8 @@ layout(local_size_x = RT_WORKGROUP_SIZE_X, local_size_y = RT_WORKGROUP_SIZE_Y) i
 #error "build trace.comp with RT_METHOD_SEED or RT_METHOD_REFERENCE"
 #endif
 
-// RGB (sampling.glsl's toByte) in the low three bytes; the kernel's RT_FLAG_... bits in the alpha byte.
+// RGB (sampling.glsl's toByte) in the low three bytes; the kernel's RT_FLAG_... bits in the
+// alpha byte.
 uint packPixel(VEC3 colour, uint flags) {
     return toByte(colour.r) | (toByte(colour.g) << 8) | (toByte(colour.b) << 16) | (flags << 24);
 }

@@ -1,6 +1,7 @@
 // The inner loop every variant shares: the tutorial's sphere test over all spheres for a primary
 // ray, then a shadow ray towards a fixed direction. Only how `sphereAt(i)` reads the data, and
 // whether the count is a specialisation constant, differ (bench/kernel_variants.cpp).
+#include "layout.h"  // the tutorial's constants: RT_SEED_...
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(std430, binding = 1) writeonly buffer Pixels { uint pixels[]; };
 layout(push_constant) uniform Push { uint width, height, count; } push;
@@ -23,16 +24,16 @@ bool hitSphere(Ray r, vec4 s, inout float t) {
     precise float t0 = B - sqrt(D);
     precise float t1 = B + sqrt(D);
     bool hit = false;
-    if (t0 > 0.1 && t0 < t) { t = t0; hit = true; }
-    if (t1 > 0.1 && t1 < t) { t = t1; hit = true; }
+    if (t0 > RT_SEED_EPSILON && t0 < t) { t = t0; hit = true; }
+    if (t1 > RT_SEED_EPSILON && t1 < t) { t = t1; hit = true; }
     return hit;
 }
 
 void main() {
     const uvec2 p = gl_GlobalInvocationID.xy;
     if (p.x >= push.width || p.y >= push.height) return;
-    const Ray ray = Ray(vec3(vec2(p), -1000.0), vec3(0, 0, 1));
-    float t = 2000.0;
+    const Ray ray = Ray(vec3(vec2(p), RT_SEED_START_Z), vec3(0, 0, 1));
+    float t = RT_SEED_FAR;
     int closest = -1;
     for (uint i = 0u; i < COUNT; ++i)
         if (hitSphere(ray, sphereAt(i), t)) closest = int(i);
