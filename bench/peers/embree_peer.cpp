@@ -1,5 +1,6 @@
 #include "peers/embree_peer.h"
 
+#include "cpu/trace.h"
 #include "base/errors.h"
 #include "base/timer.h"
 
