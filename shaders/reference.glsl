@@ -27,12 +27,18 @@ struct HitR {
     REAL t;
     REAL tError;
     bool inside;  // the ray left from inside this sphere: it meets only the far root
+    REAL low;     // where the exact root may lie: at least low, at most reach
+    REAL reach;
 };
 
 struct RootsR {
     REAL tNear;
     REAL tFar;
     REAL tError;
+    REAL axis;         // -b: how far along the ray the centre's foot lies
+    REAL spread;       // half the chord of the sphere grown by extentError: no exact root lies
+    REAL extentError;  // farther than spread from axis (nor, for the near one, beyond axis +
+                       // extentError), however large tError is
     bool hit;      // the line meets the sphere (in this precision)
     bool grazing;  // so close to the silhouette that hit or miss could go either way
 };
@@ -71,6 +77,13 @@ bool sphereRoots(RayR ray, SPHERE_T s, out RootsR roots) {
     precise REAL offError = fError + abs(b) * ray.dirError + REAL(2) * u * (fSize + offAxis);
     roots.hit = offAxis <= s.radius;
     roots.grazing = abs(offAxis - s.radius) <= ERROR_MARGIN * (offError + u * s.radius);
+    // The exact line, at any t the sphere spans (|t| <= |f| + r, and within the scene), is
+    // within this of the float line; b and offAxis round by less than the last term.
+    roots.extentError = ERROR_MARGIN * (fError + min(fSize + s.radius, REAL(push.sceneExtent)) *
+                                        ray.dirError + REAL(4) * u * (fSize + s.radius));
+    precise REAL grown = s.radius + roots.extentError;
+    roots.axis = -b;
+    roots.spread = sqrt(max((grown - offAxis) * (grown + offAxis), REAL(0)));
     if (!roots.hit) {
         roots.tNear = -b;
         roots.tFar = -b;
@@ -103,44 +116,65 @@ void considerHit(RayR ray, int i, SPHERE_T s, int leaving, bool leavingInside, i
     RootsR roots;
     if (!sphereRoots(ray, s, roots)) return;
     precise REAL margin = ERROR_MARGIN * roots.tError;
+    // Where the exact roots may lie: within the margin of the float ones, and within the
+    // sphere's own extent along the ray (the near root no farther than the centre's foot).
+    precise REAL nearLow = max(roots.tNear - margin, roots.axis - roots.spread);
+    precise REAL nearHigh = min(roots.tNear + margin, roots.axis + roots.extentError);
+    precise REAL farLow = max(roots.tFar - margin, roots.axis - roots.extentError);
+    precise REAL farHigh = min(roots.tFar + margin, roots.axis + roots.spread);
     const bool inside = i == leaving || roots.tNear <= REAL(0);
     const REAL t = inside ? roots.tFar : roots.tNear;
-    if (t + margin <= REAL(0)) return;  // certainly behind the origin
-    if (t <= margin || (i != leaving && abs(roots.tNear) <= margin)) doubt = true;
-    if (roots.grazing) nearestOther = min(nearestOther, t - margin);
+    const REAL low = inside ? farLow : nearLow;
+    const REAL high = inside ? farHigh : nearHigh;
+    if (high <= REAL(0)) return;  // certainly behind the origin
+    if (low <= REAL(0) || (i != leaving && nearLow <= REAL(0) && nearHigh >= REAL(0))) doubt = true;
+    if (roots.grazing) nearestOther = min(nearestOther, low);
     if (!roots.hit || t <= REAL(0)) return;
     if (hit.sphere < 0 || t < hit.t || (t == hit.t && s.order < hitOrder)) {
-        if (hit.sphere >= 0) nearestOther = min(nearestOther, hit.t - ERROR_MARGIN * hit.tError);
-        hit = HitR(i, t, roots.tError, inside);
+        if (hit.sphere >= 0) nearestOther = min(nearestOther, hit.low);
+        hit = HitR(i, t, roots.tError, inside, low, high);
         hitOrder = s.order;
     } else {
-        nearestOther = min(nearestOther, t - margin);
+        nearestOther = min(nearestOther, low);
     }
 }
 
 // How far beyond a box a sphere the ray must meet may lie: the growth of the ray's own error
-// bound along the scene (the boxes already hold what rounding does to the spheres).
+// bound along the scene (the boxes already hold what rounding does to the spheres), and at
+// least every sphere's extentError, so that a sphere whose box the walk passes by has no
+// exact root there either: the walk can stop at the hit's reach whatever its order.
 float rayMargin(RayR ray) {
-    return float(ERROR_MARGIN * (ray.originError + REAL(push.sceneExtent) * ray.dirError));
+    const REAL u = REAL_ROUNDOFF;
+    const REAL extent = REAL(push.sceneExtent);
+    return float(ERROR_MARGIN * (ray.originError + extent * ray.dirError +
+                                 REAL(16) * u * (sizeR(ray.origin) + extent)));
 }
 
-// The nearest sphere at t > 0, and whether another could be nearer within the margins. Every
-// sphere whose box the ray's line meets ahead is a candidate: the doubt depends on them all.
+// The nearest sphere at t > 0, and whether another could be nearer within the margins. A
+// sphere whose every exact root lies beyond the least reach of the hits so far cannot be
+// nearer (or, if that hit is not the nearest, the doubt is raised by it), so the walk stops
+// there; every sphere it passes by has its roots beyond, so the doubt is the same in any order.
 // (Out parameters, not a return value: glslang 12 crashes tracing `precise` back through it.)
 void closestHit(RayR ray, int leaving, bool leavingInside, out HitR hit, out bool doubt) {
     doubt = false;
-    hit = HitR(-1, REAL(0), REAL(0), false);
+    hit = HitR(-1, REAL(0), REAL(0), false, REAL(0), REAL(0));
     uint hitOrder = 0u;
-    REAL nearestOther = REAL_MAX;  // the least t - margin of every other candidate
+    REAL nearestOther = REAL_MAX;  // the least low of every other candidate
+    REAL leastReach = REAL_MAX;
     const float margin = rayMargin(ray);
     const vec3 origin = vec3(ray.origin), inverseDir = safeInverse(vec3(ray.dir));
+    float far = 3.402823466e38;
     uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, origin, inverseDir, -margin, 3.402823466e38, margin, first, count))
+    while (spend() && nextLeaf(node, origin, inverseDir, -margin, far, margin, first, count)) {
         for (uint k = first; spend() && k < first + count; ++k)
             considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, hit, hitOrder,
                         nearestOther, doubt);
-    precise REAL reach = hit.sphere < 0 ? REAL_MAX : hit.t + ERROR_MARGIN * hit.tError;
-    if (nearestOther < reach) doubt = true;
+        if (hit.sphere >= 0 && hit.reach < leastReach) {
+            leastReach = hit.reach;
+            far = float(leastReach) + margin;
+        }
+    }
+    if (nearestOther < (hit.sphere < 0 ? REAL_MAX : hit.reach)) doubt = true;
 }
 
 // Any surface between the point and the light. The sphere the point lies on is left through

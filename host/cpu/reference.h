@@ -41,10 +41,16 @@ struct Reference {
         Real t = 0;
         Real tError = 0;
         bool inside = false;  // the ray left from inside this sphere: it meets only the far root
+        Real low = 0;         // where the exact root may lie: at least low, at most reach
+        Real reach = 0;
     };
 
     struct RootsR {
         Real tNear, tFar, tError;
+        Real axis;         // -b: how far along the ray the centre's foot lies
+        Real spread;       // half the chord of the sphere grown by extentError: no exact root lies
+        Real extentError;  // farther than spread from axis (nor, for the near one, beyond axis +
+                           // extentError), however large tError is
         bool hit;      // the line meets the sphere (in this precision)
         bool grazing;  // so close to the silhouette that hit or miss could go either way
     };
@@ -55,7 +61,9 @@ struct Reference {
 
     static Real sizeR(Vec3 v) { return std::abs(v.x) + std::abs(v.y) + std::abs(v.z); }
 
-    static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots) {
+    // sceneExtent: the scene's (scene.sceneExtent); the shader reads it from its push constants.
+    static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots,
+                            Real sceneExtent = realMax) {
         const Real u = roundoff;
         const Vec3 f = ray.origin - s.center;
         const Real b = dotR(f, ray.dir);
@@ -66,6 +74,12 @@ struct Reference {
         const Real offError = fError + std::abs(b) * ray.dirError + Real(2) * u * (fSize + offAxis);
         roots.hit = offAxis <= s.radius;
         roots.grazing = std::abs(offAxis - s.radius) <= errorMargin * (offError + u * s.radius);
+        roots.extentError =
+            errorMargin * (fError + std::min(fSize + s.radius, sceneExtent) * ray.dirError +
+                           Real(4) * u * (fSize + s.radius));
+        const Real grown = s.radius + roots.extentError;
+        roots.axis = -b;
+        roots.spread = std::sqrt(std::max((grown - offAxis) * (grown + offAxis), Real(0)));
         if (!roots.hit) {
             roots.tNear = -b;
             roots.tFar = -b;
@@ -88,31 +102,40 @@ struct Reference {
         return true;
     }
 
-    static void considerHit(const RayR& ray, int i, const Sphere& s, int leaving,
-                            bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
+    static void considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
+                            int leaving, bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
                             Real& nearestOther, bool& doubt) {
         if (i == leaving && !leavingInside) return;
         RootsR roots;
-        if (!sphereRoots(ray, s, roots)) return;
+        if (!sphereRoots(ray, s, roots, Real(scene.sceneExtent))) return;
         const Real margin = errorMargin * roots.tError;
+        const Real nearLow = std::max(roots.tNear - margin, roots.axis - roots.spread);
+        const Real nearHigh = std::min(roots.tNear + margin, roots.axis + roots.extentError);
+        const Real farLow = std::max(roots.tFar - margin, roots.axis - roots.extentError);
+        const Real farHigh = std::min(roots.tFar + margin, roots.axis + roots.spread);
         const bool inside = i == leaving || roots.tNear <= Real(0);
         const Real t = inside ? roots.tFar : roots.tNear;
-        if (t + margin <= Real(0)) return;
-        if (t <= margin || (i != leaving && std::abs(roots.tNear) <= margin)) doubt = true;
-        if (roots.grazing) nearestOther = std::min(nearestOther, t - margin);
+        const Real low = inside ? farLow : nearLow;
+        const Real high = inside ? farHigh : nearHigh;
+        if (high <= Real(0)) return;
+        if (low <= Real(0) || (i != leaving && nearLow <= Real(0) && nearHigh >= Real(0)))
+            doubt = true;
+        if (roots.grazing) nearestOther = std::min(nearestOther, low);
         if (!roots.hit || t <= Real(0)) return;
         if (hit.sphere < 0 || t < hit.t || (t == hit.t && s.order < hitOrder)) {
-            if (hit.sphere >= 0)
-                nearestOther = std::min(nearestOther, hit.t - errorMargin * hit.tError);
-            hit = HitR{i, t, roots.tError, inside};
+            if (hit.sphere >= 0) nearestOther = std::min(nearestOther, hit.low);
+            hit = HitR{i, t, roots.tError, inside, low, high};
             hitOrder = s.order;
         } else {
-            nearestOther = std::min(nearestOther, t - margin);
+            nearestOther = std::min(nearestOther, low);
         }
     }
 
     static float rayMargin(const Buffers& scene, const RayR& ray) {
-        return float(errorMargin * (ray.originError + Real(scene.sceneExtent) * ray.dirError));
+        const Real u = roundoff;
+        const Real extent = Real(scene.sceneExtent);
+        return float(errorMargin * (ray.originError + extent * ray.dirError +
+                                    Real(16) * u * (sizeR(ray.origin) + extent)));
     }
 
     static void closestHit(const Buffers& scene, const RayR& ray, int leaving, bool leavingInside,
@@ -121,16 +144,22 @@ struct Reference {
         hit = HitR{};
         std::uint32_t hitOrder = 0;
         Real nearestOther = realMax;
+        Real leastReach = realMax;
         const float margin = rayMargin(scene, ray);
         const glm::vec3 origin(ray.origin), inverseDir = safeInverse(glm::vec3(ray.dir));
+        float far = 3.402823466e38f;
         std::uint32_t node = 0, first, count;
         while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
-                        -margin, 3.402823466e38f, margin, first, count))
+                        -margin, far, margin, first, count)) {
             for (std::uint32_t k = first; k < first + count; ++k)
-                considerHit(ray, int(k), scene.spheres[k], leaving, leavingInside, hit, hitOrder,
-                            nearestOther, doubt);
-        const Real reach = hit.sphere < 0 ? realMax : hit.t + errorMargin * hit.tError;
-        if (nearestOther < reach) doubt = true;
+                considerHit(scene, ray, int(k), scene.spheres[k], leaving, leavingInside, hit,
+                            hitOrder, nearestOther, doubt);
+            if (hit.sphere >= 0 && hit.reach < leastReach) {
+                leastReach = hit.reach;
+                far = float(leastReach) + margin;
+            }
+        }
+        if (nearestOther < (hit.sphere < 0 ? realMax : hit.reach)) doubt = true;
     }
 
     static bool occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
@@ -145,7 +174,8 @@ struct Reference {
             for (std::uint32_t k = first; k < first + count; ++k) {
                 if (int(k) == leaving) continue;
                 RootsR roots;
-                if (!sphereRoots(shadowRay, scene.spheres[k], roots)) continue;
+                if (!sphereRoots(shadowRay, scene.spheres[k], roots, Real(scene.sceneExtent)))
+                    continue;
                 const Real rootMargin = errorMargin * (roots.tError + distanceError);
                 const bool nearRoot = roots.tNear > Real(0) && roots.tNear < lightDistance;
                 const bool farRoot = roots.tFar > Real(0) && roots.tFar < lightDistance;
