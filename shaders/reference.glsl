@@ -34,7 +34,8 @@ struct HitR {
 struct RootsR {
     REAL tNear;
     REAL tFar;
-    REAL tError;
+    REAL tError;       // of either root
+    REAL tErrorNear;   // of the near one: the line's displacement there, not at the far root
     REAL axis;         // -b: how far along the ray the centre's foot lies
     REAL spread;       // half the chord of the sphere grown by extentError: no exact root lies
     REAL extentError;  // farther than spread from axis (nor, for the near one, beyond axis +
@@ -88,6 +89,7 @@ bool sphereRoots(RayR ray, SPHERE_T s, out RootsR roots) {
         roots.tNear = -b;
         roots.tFar = -b;
         roots.tError = offError;
+        roots.tErrorNear = offError;
         return roots.grazing;
     }
     precise REAL halfChord = sqrt((s.radius - offAxis) * (s.radius + offAxis));
@@ -102,7 +104,11 @@ bool sphereRoots(RayR ray, SPHERE_T s, out RootsR roots) {
     }
     precise REAL reach = max(abs(roots.tNear), abs(roots.tFar));
     precise REAL displacement = fError + reach * ray.dirError + REAL(2) * u * (fSize + reach);
-    roots.tError = displacement * s.radius / max(halfChord, u * s.radius);
+    precise REAL slope = s.radius / max(halfChord, u * s.radius);
+    roots.tError = displacement * slope;
+    precise REAL nearReach = abs(roots.tNear);
+    roots.tErrorNear =
+        (fError + nearReach * ray.dirError + REAL(2) * u * (fSize + nearReach)) * slope;
     return true;
 }
 
@@ -116,10 +122,11 @@ void considerHit(RayR ray, int i, SPHERE_T s, int leaving, bool leavingInside, i
     RootsR roots;
     if (!sphereRoots(ray, s, roots)) return;
     precise REAL margin = ERROR_MARGIN * roots.tError;
+    precise REAL nearMargin = ERROR_MARGIN * roots.tErrorNear;
     // Where the exact roots may lie: within the margin of the float ones, and within the
     // sphere's own extent along the ray (the near root no farther than the centre's foot).
-    precise REAL nearLow = max(roots.tNear - margin, roots.axis - roots.spread);
-    precise REAL nearHigh = min(roots.tNear + margin, roots.axis + roots.extentError);
+    precise REAL nearLow = max(roots.tNear - nearMargin, roots.axis - roots.spread);
+    precise REAL nearHigh = min(roots.tNear + nearMargin, roots.axis + roots.extentError);
     precise REAL farLow = max(roots.tFar - margin, roots.axis - roots.extentError);
     precise REAL farHigh = min(roots.tFar + margin, roots.axis + roots.spread);
     const bool inside = i == leaving || roots.tNear <= REAL(0);
@@ -132,7 +139,7 @@ void considerHit(RayR ray, int i, SPHERE_T s, int leaving, bool leavingInside, i
     if (!roots.hit || t <= REAL(0)) return;
     if (hit.sphere < 0 || t < hit.t || (t == hit.t && s.order < hitOrder)) {
         if (hit.sphere >= 0) nearestOther = min(nearestOther, hit.low);
-        hit = HitR(i, t, roots.tError, inside, low, high);
+        hit = HitR(i, t, inside ? roots.tError : roots.tErrorNear, inside, low, high);
         hitOrder = s.order;
     } else {
         nearestOther = min(nearestOther, low);

@@ -46,7 +46,8 @@ struct Reference {
     };
 
     struct RootsR {
-        Real tNear, tFar, tError;
+        Real tNear, tFar, tError;  // tError: of either root
+        Real tErrorNear;   // of the near one: the line's displacement there, not at the far root
         Real axis;         // -b: how far along the ray the centre's foot lies
         Real spread;       // half the chord of the sphere grown by extentError: no exact root lies
         Real extentError;  // farther than spread from axis (nor, for the near one, beyond axis +
@@ -84,6 +85,7 @@ struct Reference {
             roots.tNear = -b;
             roots.tFar = -b;
             roots.tError = offError;
+            roots.tErrorNear = offError;
             return roots.grazing;
         }
         const Real halfChord = std::sqrt((s.radius - offAxis) * (s.radius + offAxis));
@@ -98,7 +100,11 @@ struct Reference {
         }
         const Real reach = std::max(std::abs(roots.tNear), std::abs(roots.tFar));
         const Real displacement = fError + reach * ray.dirError + Real(2) * u * (fSize + reach);
-        roots.tError = displacement * s.radius / std::max(halfChord, u * s.radius);
+        const Real slope = s.radius / std::max(halfChord, u * s.radius);
+        roots.tError = displacement * slope;
+        const Real nearReach = std::abs(roots.tNear);
+        roots.tErrorNear =
+            (fError + nearReach * ray.dirError + Real(2) * u * (fSize + nearReach)) * slope;
         return true;
     }
 
@@ -109,8 +115,9 @@ struct Reference {
         RootsR roots;
         if (!sphereRoots(ray, s, roots, Real(scene.sceneExtent))) return;
         const Real margin = errorMargin * roots.tError;
-        const Real nearLow = std::max(roots.tNear - margin, roots.axis - roots.spread);
-        const Real nearHigh = std::min(roots.tNear + margin, roots.axis + roots.extentError);
+        const Real nearMargin = errorMargin * roots.tErrorNear;
+        const Real nearLow = std::max(roots.tNear - nearMargin, roots.axis - roots.spread);
+        const Real nearHigh = std::min(roots.tNear + nearMargin, roots.axis + roots.extentError);
         const Real farLow = std::max(roots.tFar - margin, roots.axis - roots.extentError);
         const Real farHigh = std::min(roots.tFar + margin, roots.axis + roots.spread);
         const bool inside = i == leaving || roots.tNear <= Real(0);
@@ -124,7 +131,7 @@ struct Reference {
         if (!roots.hit || t <= Real(0)) return;
         if (hit.sphere < 0 || t < hit.t || (t == hit.t && s.order < hitOrder)) {
             if (hit.sphere >= 0) nearestOther = std::min(nearestOther, hit.low);
-            hit = HitR{i, t, roots.tError, inside, low, high};
+            hit = HitR{i, t, inside ? roots.tError : roots.tErrorNear, inside, low, high};
             hitOrder = s.order;
         } else {
             nearestOther = std::min(nearestOther, low);
