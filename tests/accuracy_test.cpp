@@ -23,6 +23,9 @@ struct StressCase {
     // the same way as seed's.
     bool robustHolds;
     double robustBadAtLeast = 0;
+    // auto's pixels traced in double, at most: a little above the measured fraction
+    // (docs/accuracy.md), so that bounds that grow looser again are seen.
+    double autoDoubleAtMost = 0;
     friend void PrintTo(const StressCase& c, std::ostream* out) { *out << c.file; }
 };
 
@@ -45,7 +48,11 @@ TEST_P(Accuracy, MethodsAgainstTheReference) {
         test::expectParity(onGpu, onCpu, what);
         const double bad = compareImages(onCpu, reference).badFraction;
         if (method == Method::automatic) {
-            EXPECT_LE(bad, target) << what;
+            EXPECT_EQ(compareImages(onCpu, reference).badPixels, 0u) << what;
+            RenderReport report;
+            test::cpu().render(scene, {.method = method}, report);
+            const double inDouble = double(report.tally.traced64) / double(report.tally.pixels);
+            EXPECT_LE(inDouble, c.autoDoubleAtMost) << what << ": pixels traced in double";
         } else if (method == Method::robust && c.robustHolds) {
             EXPECT_LE(bad, target) << what;
         } else {
@@ -64,19 +71,26 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         // robust: rays on the symmetry plane between the two upper spheres meet their seam,
         // where float and double pick different spheres (0.021 %).
-        StressCase{"scenes/codermind.txt", 0.0003, false, 0.00015},
-        StressCase{"scenes/stress/contacts.txt", 0.00005, true},
-        StressCase{"scenes/stress/dense-random-512.txt", 0.012, false, 0.0001},
-        StressCase{"scenes/stress/far-along-z-1e4.txt", 0.28, false, 0.00015},
-        StressCase{"scenes/stress/far-along-z-1e7.txt", 0.28, false, 0.00015},
-        StressCase{"scenes/stress/far-small-spheres.txt", 0.03, true},
-        StressCase{"scenes/stress/grazing.txt", 0.00001, true},
-        StressCase{"scenes/stress/hall-of-mirrors-0.9.txt", 0.04, true},
-        StressCase{"scenes/stress/hall-of-mirrors-0.99.txt", 0.05, true},
-        StressCase{"scenes/stress/hall-of-mirrors-1.0.txt", 0.05, true},
-        StressCase{"scenes/stress/huge-floor-1e5.txt", 0.2, false, 0.0005},
-        StressCase{"scenes/stress/huge-floor-1e7.txt", 0.2, false, 0.02},
-        StressCase{"scenes/stress/light-near-surface.txt", 0, true}),
+        StressCase{"scenes/codermind.txt", 0.0003, false, 0.00015, 0.00074},
+        StressCase{"scenes/stress/contacts.txt", 0.00005, true, 0, 0.0025},
+        StressCase{"scenes/stress/dense-random-512.txt", 0.012, false, 0.0001, 0.0076},
+        StressCase{"scenes/stress/far-along-z-1e4.txt", 0.28, false, 0.00015, 0.00074},
+        StressCase{"scenes/stress/far-along-z-1e7.txt", 0.28, false, 0.00015, 0.00074},
+        StressCase{"scenes/stress/far-small-spheres.txt", 0.03, true, 0, 0.015},
+        StressCase{"scenes/stress/grazing.txt", 0.00001, true, 0, 0.0011},
+        StressCase{"scenes/stress/hall-of-mirrors-0.9.txt", 0.04, true, 0, 0.05},
+        StressCase{"scenes/stress/hall-of-mirrors-0.99.txt", 0.05, true, 0, 0.05},
+        StressCase{"scenes/stress/hall-of-mirrors-1.0.txt", 0.05, true, 0, 0.05},
+        StressCase{"scenes/stress/huge-floor-1e5.txt", 0.2, false, 0.0005, 0.066},
+        StressCase{"scenes/stress/huge-floor-1e7.txt", 0.2, false, 0.02, 0.42},
+        StressCase{"scenes/stress/light-near-surface.txt", 0, true, 0, 0.00055},
+        // robust: the seams on the mirror planes are ties float and double break apart (0.074 %).
+        StressCase{"scenes/stress/symmetry-planes.txt", 0.0007, false, 0.0007, 0.003},
+        StressCase{"scenes/stress/light-inside-sphere.txt", 0, true, 0, 0.0029},
+        StressCase{"scenes/stress/nested-spheres.txt", 0, true, 0, 0.017},
+        // robust: at 1e6 a float step is 0.06, where the small spheres touch the cap (0.013 %).
+        StressCase{"scenes/stress/far-1e6.txt", 0.003, false, 0.0001, 0.046},
+        StressCase{"scenes/stress/grazing-rows.txt", 0.0005, true, 0, 0.0072}),
     [](const testing::TestParamInfo<StressCase>& info) {
         std::string name = std::filesystem::path(info.param.file).stem().string();
         for (char& ch : name)
@@ -89,7 +103,7 @@ TEST(Accuracy, EveryStressSceneIsInTheSuite) {
     for (const auto& entry :
          std::filesystem::directory_iterator(test::sourceDirectory() / "scenes/stress"))
         files += entry.path().extension() == ".txt";
-    EXPECT_EQ(files, 12u) << "a stress scene was added or removed: list it in the suite above";
+    EXPECT_EQ(files, 17u) << "a stress scene was added or removed: list it in the suite above";
 }
 
 TEST(Accuracy, TheReferenceDoesNotDependOnWhereTheSceneLies) {
