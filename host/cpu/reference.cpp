@@ -20,7 +20,8 @@ auto Reference<Real>::sizeR(Vec3 v) -> Real {
 }
 
 template <class Real>
-bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots) {
+bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots,
+                                         Real sceneExtent) {
     const Real u = roundoff;
     const Vec3 f = ray.origin - s.center;
     const Real b = dotR(f, ray.dir);
@@ -31,10 +32,17 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
     const Real offError = fError + std::abs(b) * ray.dirError + Real(2) * u * (fSize + offAxis);
     roots.hit = offAxis <= s.radius;
     roots.grazing = std::abs(offAxis - s.radius) <= errorMargin * (offError + u * s.radius);
+    roots.extentError =
+        errorMargin * (fError + std::min(fSize + s.radius, sceneExtent) * ray.dirError +
+                       Real(4) * u * (fSize + s.radius));
+    const Real grown = s.radius + roots.extentError;
+    roots.axis = -b;
+    roots.spread = std::sqrt(std::max((grown - offAxis) * (grown + offAxis), Real(0)));
     if (!roots.hit) {
         roots.tNear = -b;
         roots.tFar = -b;
         roots.tError = offError;
+        roots.tErrorNear = offError;
         return roots.grazing;
     }
     const Real halfChord = std::sqrt((s.radius - offAxis) * (s.radius + offAxis));
@@ -49,61 +57,81 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
     }
     const Real reach = std::max(std::abs(roots.tNear), std::abs(roots.tFar));
     const Real displacement = fError + reach * ray.dirError + Real(2) * u * (fSize + reach);
-    roots.tError = displacement * s.radius / std::max(halfChord, u * s.radius);
+    const Real slope = s.radius / std::max(halfChord, u * s.radius);
+    roots.tError = displacement * slope;
+    const Real nearReach = std::abs(roots.tNear);
+    roots.tErrorNear =
+        (fError + nearReach * ray.dirError + Real(2) * u * (fSize + nearReach)) * slope;
     return true;
 }
 
 template <class Real>
-void Reference<Real>::considerHit(const RayR& ray, int i, const Sphere& s, int leaving,
-                                  bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
-                                  Real& nearestOther, bool& doubt) {
+void Reference<Real>::considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
+                                         int leaving, bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
+                                         Real& nearestOther, bool& doubt) {
     if (i == leaving && !leavingInside) return;
     RootsR roots;
-    if (!sphereRoots(ray, s, roots)) return;
+    if (!sphereRoots(ray, s, roots, Real(scene.sceneExtent))) return;
     const Real margin = errorMargin * roots.tError;
+    const Real nearMargin = errorMargin * roots.tErrorNear;
+    const Real nearLow = std::max(roots.tNear - nearMargin, roots.axis - roots.spread);
+    const Real nearHigh = std::min(roots.tNear + nearMargin, roots.axis + roots.extentError);
+    const Real farLow = std::max(roots.tFar - margin, roots.axis - roots.extentError);
+    const Real farHigh = std::min(roots.tFar + margin, roots.axis + roots.spread);
     const bool inside = i == leaving || roots.tNear <= Real(0);
     const Real t = inside ? roots.tFar : roots.tNear;
-    if (t + margin <= Real(0)) return;
-    if (t <= margin || (i != leaving && std::abs(roots.tNear) <= margin)) doubt = true;
-    if (roots.grazing) nearestOther = std::min(nearestOther, t - margin);
+    const Real low = inside ? farLow : nearLow;
+    const Real high = inside ? farHigh : nearHigh;
+    if (high <= Real(0)) return;
+    if (low <= Real(0) || (i != leaving && nearLow <= Real(0) && nearHigh >= Real(0)))
+        doubt = true;
+    if (roots.grazing) nearestOther = std::min(nearestOther, low);
     if (!roots.hit || t <= Real(0)) return;
     if (hit.sphere < 0 || t < hit.t || (t == hit.t && s.order < hitOrder)) {
-        if (hit.sphere >= 0)
-            nearestOther = std::min(nearestOther, hit.t - errorMargin * hit.tError);
-        hit = HitR{i, t, roots.tError, inside};
+        if (hit.sphere >= 0) nearestOther = std::min(nearestOther, hit.low);
+        hit = HitR{i, t, inside ? roots.tError : roots.tErrorNear, inside, low, high};
         hitOrder = s.order;
     } else {
-        nearestOther = std::min(nearestOther, t - margin);
+        nearestOther = std::min(nearestOther, low);
     }
 }
 
 template <class Real>
 float Reference<Real>::rayMargin(const Buffers& scene, const RayR& ray) {
-    return float(errorMargin * (ray.originError + Real(scene.sceneExtent) * ray.dirError));
+    const Real u = roundoff;
+    const Real extent = Real(scene.sceneExtent);
+    return float(errorMargin * (ray.originError + extent * ray.dirError +
+                                Real(16) * u * (sizeR(ray.origin) + extent)));
 }
 
 template <class Real>
-void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, int leaving,
-                                 bool leavingInside, HitR& hit, bool& doubt) {
+void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, int leaving, bool leavingInside,
+                                        HitR& hit, bool& doubt) {
     doubt = false;
     hit = HitR{};
     std::uint32_t hitOrder = 0;
     Real nearestOther = realMax;
+    Real leastReach = realMax;
     const float margin = rayMargin(scene, ray);
     const glm::vec3 origin(ray.origin), inverseDir = safeInverse(glm::vec3(ray.dir));
+    float far = RT_FLOAT_MAX;
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
-                    -margin, RT_FLOAT_MAX, margin, first, count))
+                    -margin, far, margin, first, count)) {
         for (std::uint32_t k = first; k < first + count; ++k)
-            considerHit(ray, int(k), scene.spheres[k], leaving, leavingInside, hit, hitOrder,
-                        nearestOther, doubt);
-    const Real reach = hit.sphere < 0 ? realMax : hit.t + errorMargin * hit.tError;
-    if (nearestOther < reach) doubt = true;
+            considerHit(scene, ray, int(k), scene.spheres[k], leaving, leavingInside, hit,
+                        hitOrder, nearestOther, doubt);
+        if (hit.sphere >= 0 && hit.reach < leastReach) {
+            leastReach = hit.reach;
+            far = float(leastReach) + margin;
+        }
+    }
+    if (nearestOther < (hit.sphere < 0 ? realMax : hit.reach)) doubt = true;
 }
 
 template <class Real>
 bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
-                               Real distanceError, int leaving, bool& doubt) {
+                                      Real distanceError, int leaving, bool& doubt) {
     doubt = false;
     bool blocked = false;
     const float margin = rayMargin(scene, shadowRay);
@@ -114,7 +142,8 @@ bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real
         for (std::uint32_t k = first; k < first + count; ++k) {
             if (int(k) == leaving) continue;
             RootsR roots;
-            if (!sphereRoots(shadowRay, scene.spheres[k], roots)) continue;
+            if (!sphereRoots(shadowRay, scene.spheres[k], roots, Real(scene.sceneExtent)))
+                continue;
             const Real rootMargin = errorMargin * (roots.tError + distanceError);
             const bool nearRoot = roots.tNear > Real(0) && roots.tNear < lightDistance;
             const bool farRoot = roots.tFar > Real(0) && roots.tFar < lightDistance;

@@ -40,10 +40,17 @@ struct Reference {
         Real t = 0;
         Real tError = 0;
         bool inside = false;  // the ray left from inside this sphere: it meets only the far root
+        Real low = 0;         // where the exact root may lie: at least low, at most reach
+        Real reach = 0;
     };
 
     struct RootsR {
-        Real tNear, tFar, tError;
+        Real tNear, tFar, tError;  // tError: of either root
+        Real tErrorNear;   // of the near one: the line's displacement there, not at the far root
+        Real axis;         // -b: how far along the ray the centre's foot lies
+        Real spread;       // half the chord of the sphere grown by extentError: no exact root lies
+        Real extentError;  // farther than spread from axis (nor, for the near one, beyond axis +
+                           // extentError), however large tError is
         bool hit;      // the line meets the sphere (in this precision)
         bool grazing;  // so close to the silhouette that hit or miss could go either way
     };
@@ -51,9 +58,11 @@ struct Reference {
     static Real dotR(Vec3 a, Vec3 b);
     static Vec3 normalizeR(Vec3 v);
     static Real sizeR(Vec3 v);
-    static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots);
-    static void considerHit(const RayR& ray, int i, const Sphere& s, int leaving,
-                            bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
+    // sceneExtent: the scene's (scene.sceneExtent); the shader reads it from its push constants.
+    static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots,
+                            Real sceneExtent = realMax);
+    static void considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
+                            int leaving, bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
                             Real& nearestOther, bool& doubt);
     static float rayMargin(const Buffers& scene, const RayR& ray);
     static void closestHit(const Buffers& scene, const RayR& ray, int leaving, bool leavingInside,
