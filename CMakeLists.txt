@@ -133,6 +133,7 @@ add_library(raytracer_vulkan OBJECT
   host/vulkan/trace_pipeline.cpp
   host/vulkan/pipeline_cache.cpp
   host/vulkan/shaders.cpp
+  host/vulkan/device_cache_file.cpp
   host/vulkan/device_quirks.cpp
   host/vulkan/fallback_policy.cpp
   host/vulkan/gpu_render_job.cpp

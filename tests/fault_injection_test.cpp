@@ -84,8 +84,14 @@ std::string operationNamed(const std::string& message) {
 struct Layer {
     test::TemporaryDirectory directory;
     // The layer on, counting into a file here, failing `rule` if there is one; the pipeline
-    // cache in a folder of its own.
+    // cache in a folder of its own. The loop-limit probe's remembered finding is removed, so
+    // that every run probes and makes the very calls the counting run made.
     test::Environment environment(const std::string& rule = "") const {
+        const std::filesystem::path cache = directory / "cache" / "raytrace";
+        if (std::filesystem::exists(cache))
+            for (const auto& entry : std::filesystem::directory_iterator(cache))
+                if (entry.path().filename().string().starts_with("loop-probe-"))
+                    std::filesystem::remove(entry.path());
         test::Environment environment{{"VK_ADD_LAYER_PATH", RT_FAULT_LAYER_DIR},
                                       {"VK_INSTANCE_LAYERS", "VK_LAYER_RT_fault_injection"},
                                       {"RT_FAULT_COUNT", (directory / "counts.txt").string()},

@@ -3,12 +3,16 @@
 #include "base/errors.h"
 #include "layout.h"
 #include "vulkan/buffer.h"
+#include "image/atomic_file.h"
 #include "vulkan/context.h"
+#include "vulkan/device_cache_file.h"
 #include "vulkan/device_errors.h"
 
 #include "probeLoopLimitSpv.spv.h"
 
 #include <algorithm>
+#include <fstream>
+#include <span>
 
 namespace rt::vulkan {
 
@@ -90,6 +94,30 @@ std::uint32_t probeLoops(const Context& context) {
     return result[0] + result[1];
 }
 
+// The probe's finding, kept beside the pipeline cache for this device and build of its driver:
+// "loops N" (the iterations its two loops ran in all). Unreadable or absent: nothing.
+std::optional<std::uint32_t> rememberedLoops(const std::optional<std::filesystem::path>& file) {
+    if (!file) return std::nullopt;
+    std::ifstream in(*file);
+    std::string word;
+    std::uint64_t ran = 0;
+    if (!(in >> word >> ran) || word != "loops" || ran > 2 * probeCount) return std::nullopt;
+    return std::uint32_t(ran);
+}
+
+// Best effort, as the pipeline cache: a run that cannot write it probes again next time.
+void remember(const std::optional<std::filesystem::path>& file, std::uint32_t ran) {
+    if (!file) return;
+    try {
+        std::filesystem::create_directories(file->parent_path());
+        AtomicFile out(*file);
+        const std::string text = "loops " + std::to_string(ran) + "\n";
+        out.write(std::as_bytes(std::span(text)));
+        out.commit();
+    } catch (const std::exception&) {
+    }
+}
+
 }  // namespace
 
 std::uint32_t DeviceQuirks::loopBudget() const {
@@ -116,8 +144,15 @@ DeviceQuirks probeQuirks(const Context& context) {
         .maxStorageBufferRange = properties.limits.maxStorageBufferRange,
         .maxTexelBufferElements = properties.limits.maxTexelBufferElements,
     };
-    const std::uint32_t ran = duringWork(context, probing, [&] { return probeLoops(context); });
-    if (ran < 2 * probeCount) quirks.loopLimit = ran;
+    // The probe compiles a pipeline (about 10 ms on lavapipe), so its finding is kept per driver
+    // build, like the pipeline cache.
+    const auto file = deviceCacheFile(context, "loop-probe", "txt");
+    std::optional<std::uint32_t> ran = rememberedLoops(file);
+    if (!ran) {
+        ran = duringWork(context, probing, [&] { return probeLoops(context); });
+        remember(file, *ran);
+    }
+    if (*ran < 2 * probeCount) quirks.loopLimit = *ran;
     return quirks;
 }
 

@@ -1,6 +1,7 @@
 #include "vulkan/pipeline_cache.h"
 
 #include "image/atomic_file.h"
+#include "vulkan/device_cache_file.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -12,22 +13,6 @@
 namespace rt::vulkan {
 
 namespace {
-
-std::optional<std::filesystem::path> cacheFile(const Context& context) {
-    const auto directory = PipelineCache::directory();
-    if (!directory) return std::nullopt;
-    const vk::PhysicalDeviceProperties p = context.physicalDevice.getProperties();
-    // The driver's cache UUID, not its version number: two Mesa releases' lavapipes both
-    // report version 1, and each would find the other's file and warn.
-    std::string uuid;
-    for (const std::uint8_t byte : p.pipelineCacheUUID) {
-        constexpr char hex[] = "0123456789abcdef";
-        uuid += hex[byte >> 4];
-        uuid += hex[byte & 15];
-    }
-    return *directory / ("pipelines-" + std::to_string(p.vendorID) + "-" +
-                         std::to_string(p.deviceID) + "-" + uuid + ".bin");
-}
 
 std::vector<char> readFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -61,16 +46,8 @@ vk::raii::PipelineCache createCache(const Context& context, const std::vector<ch
 
 }  // namespace
 
-std::optional<std::filesystem::path> PipelineCache::directory() {
-    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
-        return std::filesystem::path(xdg) / "raytrace";
-    if (const char* home = std::getenv("HOME"); home && *home)
-        return std::filesystem::path(home) / ".cache" / "raytrace";
-    return std::nullopt;
-}
-
 PipelineCache::PipelineCache(const Context& context)
-    : context_(context), path_(cacheFile(context)), cache_(nullptr) {
+    : context_(context), path_(deviceCacheFile(context, "pipelines", "bin")), cache_(nullptr) {
     std::vector<char> data = path_ ? readFile(*path_) : std::vector<char>{};
     if (!data.empty() && !isThisDevicesCache(data, context)) {
         std::cerr << "raytrace: warning: " << path_->string()

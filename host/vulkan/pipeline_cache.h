@@ -23,8 +23,6 @@ public:
     // What happened at start, for --stats: "pipeline cache: read 123 bytes from PATH".
     const std::string& note() const { return note_; }
 
-    static std::optional<std::filesystem::path> directory();
-
 private:
     const Context& context_;
     std::optional<std::filesystem::path> path_;
