@@ -88,7 +88,6 @@ add_library(raytracer STATIC
   host/render/method_report.cpp
   host/render/supersampling.cpp
   host/render/render_memory.cpp
-  host/render/variant.cpp
   host/render/prepared_scene.cpp
   host/scene/parse.cpp
   host/scene/scene_file.cpp

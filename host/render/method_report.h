@@ -15,6 +15,8 @@ namespace rt {
 // The backends keep each pixel's final RT_FLAG_... bits, the flags of the samples that made
 // it, and this one of their own where the pixel was traced again in double (method auto).
 inline constexpr std::uint8_t flagTracedInDouble = 0x80;
+// What a pixel the plan traced again carries: float was unsure of it, double traced it.
+inline constexpr std::uint8_t flagsRetraced = RT_FLAG_UNCERTAIN | flagTracedInDouble;
 
 // Sets report.method and report.tally from the pixels' final flags, in the rows `rows` keeps
 // (not its margins): supersampling may trace a pixel more than once (adaptive sampling's

@@ -13,7 +13,7 @@ namespace rt {
 
 // A pixel the plan's second variant traced again: uncertain in the first by definition.
 inline cpu::PixelResult retraced(cpu::PixelResult result) {
-    result.flags |= RT_FLAG_UNCERTAIN | flagTracedInDouble;
+    result.flags |= flagsRetraced;
     return result;
 }
 

@@ -2,7 +2,8 @@
 // method (host/render/method.h) is a plan over these rows. Each row carries its real type, how
 // the scene is prepared for it, how far its rounding can move a hit (the BVH grows its boxes by
 // that), its kernel's SPIR-V and its CPU pixel function. Adding a variant adds an enumerator, a
-// specialisation below, its case in visitVariant() and its definitions in variant.cpp.
+// specialisation below, its case in visitVariant() and its members' definitions, each beside its
+// concept (DEVELOPERS.md, "Adding a method").
 #pragma once
 
 #include "cpu/pixel_result.h"
@@ -13,7 +14,6 @@
 
 #include <cstdint>
 #include <span>
-#include <string_view>
 
 namespace rt {
 
@@ -33,7 +33,6 @@ template <>
 struct VariantRow<Variant::seed> {
     using Real = float;
     static constexpr Variant variant = Variant::seed;
-    static constexpr std::string_view name = "seed";
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
     static std::span<const std::uint32_t> kernel();
@@ -45,7 +44,6 @@ template <>
 struct VariantRow<Variant::robust> {
     using Real = float;
     static constexpr Variant variant = Variant::robust;
-    static constexpr std::string_view name = "robust";
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
     static std::span<const std::uint32_t> kernel();
@@ -57,7 +55,6 @@ template <>
 struct VariantRow<Variant::float64> {
     using Real = double;
     static constexpr Variant variant = Variant::float64;
-    static constexpr std::string_view name = "double";
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
     static std::span<const std::uint32_t> kernel();
@@ -78,7 +75,5 @@ decltype(auto) visitVariant(Variant v, F&& f) {
 
 template <class Row>
 inline constexpr bool needsFloat64 = std::is_same_v<typename Row::Real, double>;
-
-std::string_view variantName(Variant v);
 
 }  // namespace rt

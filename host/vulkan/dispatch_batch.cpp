@@ -2,6 +2,7 @@
 
 #include "base/errors.h"
 #include "base/timer.h"
+#include "vulkan/workgroup_order.h"
 #include "vulkan/device_errors.h"
 
 namespace rt::vulkan {
@@ -54,8 +55,8 @@ void DispatchBatch::add(const TracePipeline& pipeline, DeviceScene& scene,
                                    vk::PipelineStageFlagBits::eComputeShader, {}, sumsReady, {}, {});
     commandBuffer_.pushConstants<gpu::PushConstants>(*pipeline.layout,
                                                      vk::ShaderStageFlagBits::eCompute, 0, push);
-    commandBuffer_.dispatch((push.tileWidth + RT_WORKGROUP_SIZE_X - 1) / RT_WORKGROUP_SIZE_X,
-                            (push.tileHeight + RT_WORKGROUP_SIZE_Y - 1) / RT_WORKGROUP_SIZE_Y, 1);
+    const glm::uvec2 groups = workgroupsOf(push.tileWidth, push.tileHeight);
+    commandBuffer_.dispatch(groups.x, groups.y, 1);
     items_ += std::size_t(push.tileWidth) * push.tileHeight;
     if (items_ >= maxItems_) submit(report);
 }

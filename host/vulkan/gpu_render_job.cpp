@@ -39,9 +39,7 @@ Rgb8 rgbOf(std::uint32_t pixel) {
 
 std::uint8_t flagsOf(std::uint32_t pixel) { return std::uint8_t(pixel >> 24); }
 
-std::uint32_t packPosition(unsigned x, unsigned y) { return gpu::packPosition(x, y); }
 
-glm::uvec2 unpackPosition(std::uint32_t position) { return gpu::unpackPosition(position); }
 
 std::size_t samplesIn(const SampleLevels& levels) {
     std::size_t samples = 0;
@@ -155,10 +153,7 @@ private:
             .gridSize = cell.n,
             .sampleFlags = sampleFlags,
             .threshold = sampling_.threshold,
-            .workgroupStride = workgroupStride(
-                ((std::uint32_t(tile.width) + RT_WORKGROUP_SIZE_X - 1) / RT_WORKGROUP_SIZE_X) *
-                    ((std::uint32_t(tile.height) + RT_WORKGROUP_SIZE_Y - 1) / RT_WORKGROUP_SIZE_Y),
-                device_.quirks.hostCpu),
+            .workgroupStride = workgroupStride(tile.width, tile.height, device_.quirks.hostCpu),
         };
     }
 
@@ -172,14 +167,14 @@ private:
     void take(std::uint32_t pixel, glm::uvec2 at, Leftovers& left, bool tracedAgain) {
         std::uint8_t f = flagsOf(pixel);
         if (f & RT_FLAG_LOOP_LIMIT) {
-            left.unfinished.push_back(packPosition(at.x, at.y));
+            left.unfinished.push_back(gpu::packPosition(at.x, at.y));
             return;
         }
         job_.image.pixels[job_.indexOf(at)] = rgbOf(pixel);
         if (tracedAgain)
-            f |= RT_FLAG_UNCERTAIN | flagTracedInDouble;
+            f |= flagsRetraced;
         else if (f & RT_FLAG_UNCERTAIN)
-            left.uncertain.push_back(packPosition(at.x, at.y));
+            left.uncertain.push_back(gpu::packPosition(at.x, at.y));
         job_.flags[job_.indexOf(at)] = f;
     }
 
@@ -189,7 +184,7 @@ private:
         const Timer timer;
         std::vector<std::uint32_t> list;
         for (const glm::uvec2 p : pixelsToRefine(job_.image, sampling_.threshold))
-            list.push_back(packPosition(p.x, p.y + unsigned(job_.rows.first)));
+            list.push_back(gpu::packPosition(p.x, p.y + unsigned(job_.rows.first)));
         report_.refinedPixels += list.size();
         report_.traceMs += timer.milliseconds();  // the host's share of the work
         return list;
@@ -276,7 +271,7 @@ private:
             const Timer readTimer;
             const auto* pixels = static_cast<const std::uint32_t*>(deviceScene.pixels.read());
             for (std::size_t i = 0; i < count; ++i)
-                take(pixels[i], unpackPosition(entries[i]), left, tracedAgain);
+                take(pixels[i], gpu::unpackPosition(entries[i]), left, tracedAgain);
             report_.readbackMs += readTimer.milliseconds();
         }
     }
@@ -292,7 +287,7 @@ private:
         const Timer timer;
         const unsigned threads = positions.size() > 1024 ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
         report_.primaryRays += cpu::parallelFor(positions.size(), threads, [&](std::size_t i) {
-            const glm::uvec2 at = unpackPosition(positions[i]);
+            const glm::uvec2 at = gpu::unpackPosition(positions[i]);
             const PixelResult r = cpuPixel(at, levels);
             job_.image.pixels[job_.indexOf(at)] = r.rgb;
             job_.flags[job_.indexOf(at)] = r.flags;
