@@ -146,15 +146,25 @@ void considerHit(RayR ray, int i, SPHERE_T s, int leaving, bool leavingInside, i
     }
 }
 
-// How far beyond a box a sphere the ray must meet may lie: the growth of the ray's own error
-// bound along the scene (the boxes already hold what rounding does to the spheres), and at
-// least every sphere's extentError, so that a sphere whose box the walk passes by has no
-// exact root there either: the walk can stop at the hit's reach whatever its order.
-float rayMargin(RayR ray) {
+// How far beyond a box a sphere the ray must meet may lie: the ray's own error bound as it
+// grows along the line up to the box's far corner (the boxes already hold what rounding does to
+// the spheres), and so at least the extentError of every sphere inside, which takes the same
+// terms at |f| + r: a sphere whose box the walk passes by has no exact root there either, and
+// the walk can stop at the hit's reach whatever its order. Once the pixel is uncertain its
+// doubts no longer count, only float's answer: the boxes then hold float's own line, as a
+// primary ray's do (a ray that left a grazing hit may not know its direction at all, and would
+// otherwise test every sphere).
+BoxGrowth rayGrowth(RayR ray, bool uncertain) {
     const REAL u = REAL_ROUNDOFF;
     const REAL extent = REAL(push.sceneExtent);
-    return float(ERROR_MARGIN * (ray.originError + extent * ray.dirError +
-                                 REAL(16) * u * (sizeR(ray.origin) + extent)));
+    const REAL rounding = REAL(16) * u * (sizeR(ray.origin) + extent);
+    if (uncertain) return BoxGrowth(float(ERROR_MARGIN * rounding), 0.0, float(extent));
+    const BoxGrowth growth = BoxGrowth(float(ERROR_MARGIN * (ray.originError + rounding)),
+                                       float(ERROR_MARGIN * ray.dirError), float(extent));
+    // Where the direction's share is no more than the rest (a primary ray's, most shadow rays'),
+    // one margin for every box costs less than working each box's out.
+    if (growth.slope * growth.cap <= growth.base) return BoxGrowth(widestMargin(growth), 0.0, 0.0);
+    return growth;
 }
 
 // The nearest sphere at t > 0, and whether another could be nearer within the margins. A
@@ -162,17 +172,19 @@ float rayMargin(RayR ray) {
 // nearer (or, if that hit is not the nearest, the doubt is raised by it), so the walk stops
 // there; every sphere it passes by has its roots beyond, so the doubt is the same in any order.
 // (Out parameters, not a return value: glslang 12 crashes tracing `precise` back through it.)
-void closestHit(RayR ray, int leaving, bool leavingInside, out HitR hit, out bool doubt) {
+void closestHit(RayR ray, int leaving, bool leavingInside, bool uncertain, out HitR hit,
+                out bool doubt) {
     doubt = false;
     hit = HitR(-1, REAL(0), REAL(0), false, REAL(0), REAL(0));
     uint hitOrder = 0u;
     REAL nearestOther = REAL_MAX;  // the least low of every other candidate
     REAL leastReach = REAL_MAX;
-    const float margin = rayMargin(ray);
+    const BoxGrowth growth = rayGrowth(ray, uncertain);
+    const float margin = widestMargin(growth);
     const vec3 origin = vec3(ray.origin), inverseDir = safeInverse(vec3(ray.dir));
     float far = RT_FLOAT_MAX;
     uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, origin, inverseDir, -margin, far, margin, first, count)) {
+    while (spend() && nextLeaf(node, origin, inverseDir, -margin, far, growth, first, count)) {
         for (uint k = first; spend() && k < first + count; ++k)
             considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, hit, hitOrder,
                         nearestOther, doubt);
@@ -188,14 +200,16 @@ void closestHit(RayR ray, int leaving, bool leavingInside, out HitR hit, out boo
 // its outside (the light is on the outer side of the normal), so it cannot be met again.
 // A blocker clear of the margins settles it; otherwise a blocker within them, or one that could
 // be, leaves the answer in doubt (whatever order the spheres come in).
-bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leaving, out bool doubt) {
+bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leaving, bool uncertain,
+              out bool doubt) {
     doubt = false;
     bool blocked = false;
-    const float margin = rayMargin(shadowRay);
+    const BoxGrowth growth = rayGrowth(shadowRay, uncertain);
+    const float margin = widestMargin(growth);
     const vec3 origin = vec3(shadowRay.origin), inverseDir = safeInverse(vec3(shadowRay.dir));
     uint node = 0u, first, count;
     while (spend() && nextLeaf(node, origin, inverseDir, -margin, float(lightDistance) + margin,
-                               margin, first, count)) {
+                               growth, first, count)) {
         for (uint k = first; spend() && k < first + count; ++k) {
             if (int(k) == leaving) continue;
             RootsR roots;
@@ -244,7 +258,8 @@ VEC3 directLight(VEC3 point, REAL pointError, VEC3 n, REAL nError, int sphere, M
         const RayR shadowRay = RayR(point, lightDir, pointError, dirError);
         bool doubt;
         const bool shadowed =
-            occluded(shadowRay, lightDistance, toLightError + u * lightDistance, sphere, doubt);
+            occluded(shadowRay, lightDistance, toLightError + u * lightDistance, sphere, uncertain,
+                     doubt);
         if (doubt && strongest * REAL(255) >= REAL(1)) uncertain = true;
         if (!shadowed) {
             precise REAL lambert = dotR(lightDir, n) * coef;
@@ -280,7 +295,7 @@ VEC3 traceReference(vec2 position, out uint flags) {
     for (bounce = 0u; spend() && bounce < push.maxBounces; ++bounce) {
         HitR hit;
         bool doubt;
-        closestHit(ray, leaving, leavingInside, hit, doubt);
+        closestHit(ray, leaving, leavingInside, uncertain, hit, doubt);
         // Another hit would change at most what this path still carries.
         if (doubt && coef * maxChannel(VEC3(push.remainingBound)) * REAL(255) >= REAL(1))
             uncertain = true;

@@ -48,7 +48,7 @@ void closestSphere(Ray r, inout float t, out int closest) {
     uint closestOrder = 0u;
     const vec3 inverseDir = safeInverse(r.dir);
     uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, r.start, inverseDir, RT_SEED_EPSILON, t, 0.0, first, count)) {
+    while (spend() && nextLeaf(node, r.start, inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count)) {
         for (uint k = first; spend() && k < first + count; ++k) {
             const GpuSphere s = sphereAt(k);
             float root;
@@ -65,7 +65,7 @@ void closestSphere(Ray r, inout float t, out int closest) {
 bool inShadow(Ray lightRay, float t) {
     const vec3 inverseDir = safeInverse(lightRay.dir);
     uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, lightRay.start, inverseDir, RT_SEED_EPSILON, t, 0.0, first, count))
+    while (spend() && nextLeaf(node, lightRay.start, inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count))
         for (uint k = first; spend() && k < first + count; ++k)
             if (hitSphere(lightRay, sphereAt(k), t)) return true;
     return false;

@@ -22,10 +22,38 @@ vec2 boxSpan(GpuNode node, vec3 origin, vec3 inverseDir, float margin) {
     return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
 }
 
-// Steps `node` to the next leaf whose box, grown by `margin`, the ray meets somewhere in
+// How far a ray's boxes are grown: `base`, plus `slope` times how far the box reaches from the
+// ray's origin (at most `cap`). A ray whose direction is off by e strays from its line by e
+// times the distance along it, so a box near the origin needs far less than the scene's extent.
+struct BoxGrowth {
+    float base;
+    float slope;
+    float cap;
+};
+
+// Seed's boxes: exactly as the tree holds them.
+BoxGrowth noGrowth() { return BoxGrowth(0.0, 0.0, 0.0); }
+
+// The growth at the far end of any box: what the walk's own limits are widened by.
+float widestMargin(BoxGrowth growth) {
+    precise float margin = growth.base + growth.slope * growth.cap;
+    return margin;
+}
+
+// A node's growth: the L1 distance from the origin to the box's farthest corner bounds |f| + r
+// (f: the origin's offset from the centre) of every sphere inside it. Without a slope (seed's
+// walk, a primary ray's) it is the constant base.
+float nodeMargin(GpuNode node, vec3 origin, BoxGrowth growth) {
+    if (growth.slope == 0.0) return growth.base;
+    const vec3 reach = max(abs(node.lo - origin), abs(node.hi - origin));
+    precise float margin = growth.base + growth.slope * min(reach.x + reach.y + reach.z, growth.cap);
+    return margin;
+}
+
+// Steps `node` to the next leaf whose box, grown by nodeMargin, the ray meets somewhere in
 // [low, high]; false when the walk is over. Without a BVH the first call returns every sphere.
-bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float high, float margin,
-              out uint first, out uint count) {
+bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float high,
+              BoxGrowth growth, out uint first, out uint count) {
     if (NODE_COUNT == 0u) {
         first = 0u;
         count = SPHERE_COUNT;
@@ -35,7 +63,7 @@ bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float hi
     }
     while (spend() && node < NODE_COUNT) {
         const GpuNode n = nodeAt(node);
-        const vec2 span = boxSpan(n, origin, inverseDir, margin);
+        const vec2 span = boxSpan(n, origin, inverseDir, nodeMargin(n, origin, growth));
         if (span.x > span.y || span.y < low || span.x > high) {
             node = n.skip;
         } else if (n.leaf == 0u) {

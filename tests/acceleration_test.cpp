@@ -1,5 +1,6 @@
 // host/scene/acceleration.cpp with the kernels' walks (shaders/traversal.glsl and its CPU twin):
-// with a BVH or without, every method gives the same bytes on both backends.
+// with a BVH or without, every method gives the same bytes on both backends, and the same
+// pixels are in doubt.
 #include "base/errors.h"
 #include "scene/acceleration.h"
 #include "scene/random_scene.h"
@@ -36,13 +37,19 @@ TEST_P(SameWithAndWithoutBvh, EveryMethodOnBothBackends) {
     const Scene scene = sceneFor(GetParam());
     for (const Method method : {Method::seed, Method::robust, Method::float64, Method::automatic}) {
         const std::string name(methodInfo(method).name);
-        RenderReport report;
-        const Image brute = test::cpu().render(scene, {.method = method, .accel = Accel::none}, report);
-        const Image cpuBvh = test::cpu().render(scene, {.method = method, .accel = Accel::bvh}, report);
+        RenderReport report, bruteReport, bvhReport;
+        const Image brute =
+            test::cpu().render(scene, {.method = method, .accel = Accel::none}, bruteReport);
+        const Image cpuBvh =
+            test::cpu().render(scene, {.method = method, .accel = Accel::bvh}, bvhReport);
         const Image gpuBvh = test::gpu().render(scene, {.method = method, .accel = Accel::bvh}, report);
         const Image gpuBrute =
             test::gpu().render(scene, {.method = method, .accel = Accel::none}, report);
         EXPECT_EQ(cpuBvh, brute) << name << ": the CPU's BVH changed the image";
+        // The walk's boxes grow only as far as each one's own reach needs, yet every pixel's
+        // doubt is the same as when every sphere is tested.
+        EXPECT_EQ(bvhReport.tally.uncertain, bruteReport.tally.uncertain) << name;
+        EXPECT_EQ(bvhReport.tally.traced64, bruteReport.tally.traced64) << name;
         test::expectParity(gpuBvh, cpuBvh, name + " with a BVH");
         test::expectParity(gpuBrute, brute, name + " without");
     }

@@ -1,7 +1,6 @@
 #include "cpu/reference.h"
 
 #include "cpu/sampling.h"
-#include "cpu/traversal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -97,27 +96,32 @@ void Reference<Real>::considerHit(const Buffers& scene, const RayR& ray, int i, 
 }
 
 template <class Real>
-float Reference<Real>::rayMargin(const Buffers& scene, const RayR& ray) {
+BoxGrowth Reference<Real>::rayGrowth(const Buffers& scene, const RayR& ray, bool uncertain) {
     const Real u = roundoff;
     const Real extent = Real(scene.sceneExtent);
-    return float(errorMargin * (ray.originError + extent * ray.dirError +
-                                Real(16) * u * (sizeR(ray.origin) + extent)));
+    const Real rounding = Real(16) * u * (sizeR(ray.origin) + extent);
+    if (uncertain) return {float(errorMargin * rounding), 0.0f, float(extent)};
+    const BoxGrowth growth{float(errorMargin * (ray.originError + rounding)),
+                           float(errorMargin * ray.dirError), float(extent)};
+    if (growth.slope * growth.cap <= growth.base) return {widestMargin(growth), 0.0f, 0.0f};
+    return growth;
 }
 
 template <class Real>
-void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, int leaving, bool leavingInside,
-                                        HitR& hit, bool& doubt) {
+void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, int leaving,
+                                 bool leavingInside, bool uncertain, HitR& hit, bool& doubt) {
     doubt = false;
     hit = HitR{};
     std::uint32_t hitOrder = 0;
     Real nearestOther = realMax;
     Real leastReach = realMax;
-    const float margin = rayMargin(scene, ray);
+    const BoxGrowth growth = rayGrowth(scene, ray, uncertain);
+    const float margin = widestMargin(growth);
     const glm::vec3 origin(ray.origin), inverseDir = safeInverse(glm::vec3(ray.dir));
     float far = RT_FLOAT_MAX;
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
-                    -margin, far, margin, first, count)) {
+                    -margin, far, growth, first, count)) {
         for (std::uint32_t k = first; k < first + count; ++k)
             considerHit(scene, ray, int(k), scene.spheres[k], leaving, leavingInside, hit,
                         hitOrder, nearestOther, doubt);
@@ -131,14 +135,15 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, int leav
 
 template <class Real>
 bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
-                                      Real distanceError, int leaving, bool& doubt) {
+                               Real distanceError, int leaving, bool uncertain, bool& doubt) {
     doubt = false;
     bool blocked = false;
-    const float margin = rayMargin(scene, shadowRay);
+    const BoxGrowth growth = rayGrowth(scene, shadowRay, uncertain);
+    const float margin = widestMargin(growth);
     const glm::vec3 origin(shadowRay.origin), inverseDir = safeInverse(glm::vec3(shadowRay.dir));
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
-                    -margin, float(lightDistance) + margin, margin, first, count)) {
+                    -margin, float(lightDistance) + margin, growth, first, count)) {
         for (std::uint32_t k = first; k < first + count; ++k) {
             if (int(k) == leaving) continue;
             RootsR roots;
@@ -189,7 +194,7 @@ auto Reference<Real>::directLight(const Buffers& scene, Vec3 point, Real pointEr
         const RayR shadowRay{point, lightDir, pointError, dirError};
         bool doubt;
         const bool shadowed = occluded(scene, shadowRay, lightDistance,
-                                       toLightError + u * lightDistance, sphere, doubt);
+                                       toLightError + u * lightDistance, sphere, uncertain, doubt);
         if (doubt && strongest * Real(255) >= Real(1)) uncertain = true;
         if (!shadowed) {
             const Real lambert = dotR(lightDir, n) * coef;
@@ -225,7 +230,7 @@ auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position, u
     for (bounce = 0; bounce < scene.maxBounces; ++bounce) {
         HitR hit;
         bool doubt;
-        closestHit(scene, ray, leaving, leavingInside, hit, doubt);
+        closestHit(scene, ray, leaving, leavingInside, uncertain, hit, doubt);
         if (doubt && coef * maxChannel(Vec3(scene.remainingBound)) * Real(255) >= Real(1))
             uncertain = true;
         if (hit.sphere < 0) break;

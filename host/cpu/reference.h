@@ -7,6 +7,7 @@
 
 #include "layout.h"
 #include "scene/prepare.h"
+#include "cpu/traversal.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -64,11 +65,11 @@ struct Reference {
     static void considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
                             int leaving, bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
                             Real& nearestOther, bool& doubt);
-    static float rayMargin(const Buffers& scene, const RayR& ray);
+    static BoxGrowth rayGrowth(const Buffers& scene, const RayR& ray, bool uncertain);
     static void closestHit(const Buffers& scene, const RayR& ray, int leaving, bool leavingInside,
-                           HitR& hit, bool& doubt);
+                           bool uncertain, HitR& hit, bool& doubt);
     static bool occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
-                         Real distanceError, int leaving, bool& doubt);
+                         Real distanceError, int leaving, bool uncertain, bool& doubt);
     static Real maxChannel(Vec3 c);
     static Vec3 directLight(const Buffers& scene, Vec3 point, Real pointError, Vec3 n,
                             Real nError, int sphere, const Material& m, Real coef,

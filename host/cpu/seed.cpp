@@ -36,7 +36,7 @@ void closestSphere(const SceneBuffers& scene, const Ray& r, float& t, int& close
     const glm::vec3 inverseDir = safeInverse(r.dir);
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, r.start, inverseDir,
-                    RT_SEED_EPSILON, t, 0.0f, first, count)) {
+                    RT_SEED_EPSILON, t, noGrowth(), first, count)) {
         for (std::uint32_t k = first; k < first + count; ++k) {
             const gpu::GpuSphere& s = scene.spheres[k];
             float root;
@@ -54,7 +54,7 @@ bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t) {
     const glm::vec3 inverseDir = safeInverse(lightRay.dir);
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, lightRay.start,
-                    inverseDir, RT_SEED_EPSILON, t, 0.0f, first, count))
+                    inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count))
         for (std::uint32_t k = first; k < first + count; ++k)
             if (hitSphere(lightRay, scene.spheres[k], t)) return true;
     return false;

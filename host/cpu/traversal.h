@@ -27,9 +27,25 @@ inline glm::vec2 boxSpan(const gpu::GpuNode& node, glm::vec3 origin, glm::vec3 i
     return {std::max(std::max(near.x, near.y), near.z), std::min(std::min(far.x, far.y), far.z)};
 }
 
+struct BoxGrowth {
+    float base;
+    float slope;
+    float cap;
+};
+
+inline BoxGrowth noGrowth() { return {0.0f, 0.0f, 0.0f}; }
+
+inline float widestMargin(BoxGrowth growth) { return growth.base + growth.slope * growth.cap; }
+
+inline float nodeMargin(const gpu::GpuNode& node, glm::vec3 origin, BoxGrowth growth) {
+    if (growth.slope == 0.0f) return growth.base;
+    const glm::vec3 reach = glm::max(glm::abs(node.lo - origin), glm::abs(node.hi - origin));
+    return growth.base + growth.slope * std::min(reach.x + reach.y + reach.z, growth.cap);
+}
+
 inline bool nextLeaf(std::span<const gpu::GpuNode> nodes, std::uint32_t sphereCount,
                      std::uint32_t& node, glm::vec3 origin, glm::vec3 inverseDir, float low,
-                     float high, float margin, std::uint32_t& first, std::uint32_t& count) {
+                     float high, BoxGrowth growth, std::uint32_t& first, std::uint32_t& count) {
     if (nodes.empty()) {
         first = 0;
         count = sphereCount;
@@ -39,7 +55,7 @@ inline bool nextLeaf(std::span<const gpu::GpuNode> nodes, std::uint32_t sphereCo
     }
     while (node < nodes.size()) {
         const gpu::GpuNode& n = nodes[node];
-        const glm::vec2 span = boxSpan(n, origin, inverseDir, margin);
+        const glm::vec2 span = boxSpan(n, origin, inverseDir, nodeMargin(n, origin, growth));
         if (span.x > span.y || span.y < low || span.x > high) {
             node = n.skip;
         } else if (n.leaf == 0) {

@@ -37,7 +37,7 @@ SceneExtent extentOf(const SceneBuffersOf<Real>& buffers, double startZ) {
 double slabSlack(const SceneExtent& e) { return 16 * floatRoundoff * (e.magnitude + e.size); }
 
 // The reference kernels' own grazing margin for a ray that has no error yet (its error's
-// growth is added per ray, shaders/reference.glsl's rayMargin), in units of roundoff u.
+// growth is added per ray, shaders/reference.glsl's rayGrowth), in units of roundoff u.
 double referenceGrowth(double u, double radius, const SceneExtent& e) {
     return RT_ERROR_MARGIN * u * (6 * e.magnitude + 3 * radius) + slabSlack(e);
 }
