@@ -31,6 +31,7 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
     const Real offError = fError + std::abs(b) * ray.dirError + Real(2) * u * (fSize + offAxis);
     roots.hit = offAxis <= s.radius;
     roots.grazing = std::abs(offAxis - s.radius) <= errorMargin * (offError + u * s.radius);
+    if (!roots.hit && !roots.grazing) return false;  // a certain miss: nothing more to bound
     roots.extentError =
         errorMargin * (fError + std::min(fSize + s.radius, sceneExtent) * ray.dirError +
                        Real(4) * u * (fSize + s.radius));

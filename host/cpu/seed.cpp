@@ -60,7 +60,7 @@ bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t) {
     return false;
 }
 
-glm::vec3 traceSeed(const SceneBuffers& scene, glm::vec2 pixel) {
+[[gnu::flatten]] glm::vec3 traceSeed(const SceneBuffers& scene, glm::vec2 pixel) {
     glm::vec3 colour(0.0f);
     float coef = 1.0f;
     int level = 0;

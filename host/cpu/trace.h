@@ -78,6 +78,13 @@ template <class Real, class TraceSample>
 SampleSum<Real> samplePixel(const TraceSample& traceSample, glm::uvec2 pixel,
                             const SampleLevels& levels, float threshold) {
     SampleSum<Real> s;
+    // One sample at the pixel's own position (--spp 1, the tutorial's ray): the sum is that
+    // sample, as trace.comp's one dispatch writes it; there is nothing to place or to spread.
+    if (levels.size() == 1 && levels[0].size() == 1 && levels[0][0] == SampleCell{}) {
+        s.sum = traceSample(glm::vec2(pixel), s.flags);
+        s.samples = 1;
+        return s;
+    }
     for (std::size_t level = 0; level < levels.size(); ++level) {
         if (level > 0 && level + 1 == levels.size() && samplesAgree(s, threshold)) break;
         for (const SampleCell& cell : levels[level]) {

@@ -28,7 +28,7 @@ cpu::PixelResult referencePixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 
 
 }  // namespace
 
-cpu::PixelResult VariantRow<Variant::seed>::pixel(const SceneBuffers& buffers, glm::uvec2 pixel,
+[[gnu::flatten]] cpu::PixelResult VariantRow<Variant::seed>::pixel(const SceneBuffers& buffers, glm::uvec2 pixel,
                                                   const SampleLevels& levels, float threshold) {
     const auto traceSample = [&](glm::vec2 position, unsigned& flags) {
         flags = 0;
