@@ -58,6 +58,7 @@ using uint = std::uint32_t;
 #define RT_SAMPLE_UNSETTLED 8u  // only items whose samples so far differ beyond the threshold
 #define RT_SAMPLE_RESOLVE 16u   // trace nothing: write every item's average so far
 #define RT_SAMPLE_GRID 32u      // every cell of the gridSize x gridSize grid, in one invocation
+#define RT_SAMPLE_ADAPTIVE 64u  // a listed pixel's adaptive levels (supersampling.h), in one invocation
                                 // (devices without a loop limit): writes the average
 
 // Flags a kernel may leave in the alpha byte of a pixel (opaque pixels have none).

@@ -1,7 +1,8 @@
 #version 450
 // One invocation traces one sample of one item (a pixel of the tile, or of a pixel list)
 // through the whole reflection loop and adds it to the item's sum; the host dispatches sample
-// after sample (host/vulkan/gpu_backend.cpp). Built once per method: RT_METHOD_SEED (the
+// after sample (host/vulkan/gpu_render_job.cpp). Where the device has no loop limit, one
+// invocation traces all of an item's samples instead (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE). Built once per method: RT_METHOD_SEED (the
 // tutorial), RT_METHOD_REFERENCE (in float, or in double with RT_FLOAT64). The CPU twin is
 // host/cpu/trace.h, function for function.
 #extension GL_GOOGLE_include_directive : require
@@ -110,6 +111,29 @@ uint traceGrid(uvec2 pixel) {
     return averagePixel(s);
 }
 
+// RT_SAMPLE_ADAPTIVE: a refined pixel's levels (host/render/supersampling.h's adaptiveLevels)
+// in this one invocation, in the host's order: the centre, the rest of the 3 x 3 grid, then,
+// where those nine disagree, the rest of the 9 x 9 grid (every cell but the 3 x 3 cells'
+// centres); summed as one dispatch a sample sums them. For devices without a loop limit.
+uint traceAdaptive(uvec2 pixel, out uint samples) {
+    SAMPLE_SUM_T s;
+    uint flags;
+    VEC3 colour = traceSample(samplePosition(pixel, 0u, 0u, 1u), flags);
+    addTo(s, colour, flags, true);
+    for (uint n = 3u; spend() && n <= 9u; n *= 3u) {
+        if (n == 9u && samplesAgree(s)) break;
+        for (uint k = 0u; spend() && k < n * n; ++k) {
+            const uint i = k % n, j = k / n;
+            if (i % 3u == 1u && j % 3u == 1u) continue;
+            colour = traceSample(samplePosition(pixel, i, j, n), flags);
+            addTo(s, colour, flags, false);
+        }
+    }
+    if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;
+    samples = s.samples;
+    return averagePixel(s);
+}
+
 void main() {
     const uvec2 id = tilePosition();
     if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
@@ -130,6 +154,12 @@ void main() {
     if (hasFlag(RT_SAMPLE_GRID)) {
         pixels[item] = traceGrid(pixel);
         countSamples(push.gridSize * push.gridSize);
+        return;
+    }
+    if (hasFlag(RT_SAMPLE_ADAPTIVE)) {
+        uint samples;
+        pixels[item] = traceAdaptive(pixel, samples);
+        countSamples(samples);
         return;
     }
     uint flags;

@@ -164,14 +164,19 @@ TEST(SamplingParity, SamplesInOneInvocationGiveTheSameImage) {
         {.kind = BackendKind::gpu, .validation = true, .samplesInOneInvocation = false});
     const Scene scene = randomScene({.seed = 11, .spheres = 16, .width = 97, .height = 61});
     for (const char* method : {"seed", "robust", "double", "auto"})
-        for (const char* spp : {"4", "16"}) {
+        for (const char* spp : {"4", "16", "adaptive"}) {
             const RenderSettings settings{.method = methodFromName(method), .sampling = samplingFromName(spp)};
             RenderReport inOneReport, perDispatchReport, cpuReport;
             const Image image = inOne->render(scene, settings, inOneReport);
             const std::string what = std::string(method) + ", spp " + spp;
             EXPECT_EQ(image, perDispatch->render(scene, settings, perDispatchReport)) << what;
             test::expectParity(image, test::cpu().render(scene, settings, cpuReport), what);
-            EXPECT_EQ(inOneReport.primaryRays, perDispatchReport.primaryRays) << what;
+            // A pixel whose 81 adaptive samples outrun this lavapipe's loop budget in one
+            // invocation is traced again on the CPU, and the rays the device spent count too.
+            if (inOneReport.pixelsOnCpu == perDispatchReport.pixelsOnCpu)
+                EXPECT_EQ(inOneReport.primaryRays, perDispatchReport.primaryRays) << what;
+            else
+                EXPECT_GT(inOneReport.primaryRays, perDispatchReport.primaryRays) << what;
             EXPECT_EQ(inOneReport.tally, cpuReport.tally) << what;
         }
 }

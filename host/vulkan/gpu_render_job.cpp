@@ -229,6 +229,17 @@ private:
         }
     }
 
+    // The flag that traces all of a listed pixel's samples in one invocation where the device
+    // may (RT_SAMPLE_GRID for a whole grid, RT_SAMPLE_ADAPTIVE for adaptive sampling's levels),
+    // or 0: one dispatch a sample.
+    std::uint32_t samplesInOneInvocation(const SampleLevels& levels) const {
+        if (!device_.samplesInOneInvocation || samplesIn(levels) < 2) return 0;
+        if (levels == adaptiveLevels()) return RT_SAMPLE_ADAPTIVE;
+        const unsigned n = levels.front().front().n;
+        if (levels.size() == 1 && levels.front() == gridSamples(int(n))) return RT_SAMPLE_GRID;
+        return 0;
+    }
+
     // Traces the listed pixels again, level by level as host/render/supersampling.h orders
     // their samples, in chunks of at most a tile's items. `tracedAgain`: the plan's second pass.
     template <class Row>
@@ -238,8 +249,14 @@ private:
         const auto& buffers = job_.prepared.buffers<Row::variant>();
         checkFits(buffers);
         const TracePipeline& pipeline = device_.pipelineFor<Row>(countsOf(buffers), report_);
-        const bool sums = samplesIn(levels) > 1;
-        const std::size_t chunk = std::min<std::size_t>(list.size(), std::size_t(maxItems(sums)));
+        // Where loops run to their end, one dispatch traces every listed pixel's samples in
+        // order, in chunks smaller by the samples (as renderTiles' grid).
+        const std::uint32_t inOne = samplesInOneInvocation(levels);
+        const bool sums = !inOne && samplesIn(levels) > 1;
+        const std::size_t items =
+            inOne ? std::max<std::size_t>(1, std::size_t(maxItems(false)) / samplesIn(levels))
+                  : std::size_t(maxItems(sums));
+        const std::size_t chunk = std::min(list.size(), items);
         const int width = int(std::min<std::size_t>(chunk, maxTileWidth));
         const int height = int((chunk + std::size_t(width) - 1) / std::size_t(width));
         const Tile rows{0, 0, width, height};
@@ -251,7 +268,12 @@ private:
             std::fill(std::copy_n(list.begin() + std::ptrdiff_t(start), count, entries.begin()),
                       entries.end(), RT_NO_PIXEL);
             deviceScene.pixelList.upload(std::span<const std::uint32_t>(entries));
-            for (std::size_t level = 0; level < levels.size(); ++level)
+            if (inOne)
+                device_.batch.add(pipeline, deviceScene,
+                                  pushConstants<Row>(rows, {0, 0, levels.back().front().n},
+                                                     RT_SAMPLE_LIST | inOne),
+                                  report_);
+            for (std::size_t level = 0; level < levels.size() && !inOne; ++level)
                 for (std::size_t k = 0; k < levels[level].size(); ++k) {
                     // One level: its last sample writes the pixel. Several: the last only where
                     // the samples so far disagree, then a pass writes every pixel's average.
@@ -264,7 +286,7 @@ private:
                     device_.batch.add(pipeline, deviceScene,
                                       pushConstants<Row>(rows, levels[level][k], sampleFlags), report_);
                 }
-            if (levels.size() > 1)
+            if (levels.size() > 1 && !inOne)
                 device_.batch.add(pipeline, deviceScene,
                                   pushConstants<Row>(rows, {}, RT_SAMPLE_LIST | RT_SAMPLE_RESOLVE), report_);
             device_.batch.submit(report_);
