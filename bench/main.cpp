@@ -53,7 +53,8 @@ std::string label(const Plan& plan, const BenchCase& c) {
     return plan.scenes[c.scene].name + " " + c.peer + " " + std::string(methodInfo(c.method).name) +
            (c.accel == Accel::automatic ? "" : std::string(" accel ") + accelName(c.accel)) +
            " spp " + samplingName(c.sampling) +
-           (c.sampling.adaptive ? " @" + std::to_string(int(c.sampling.threshold)) : "");
+           (c.sampling.adaptive ? " @" + std::to_string(int(c.sampling.threshold)) : "") +
+           (c.threads ? " on " + std::to_string(c.threads) + " thread" + (c.threads == 1 ? "" : "s") : "");
 }
 
 int run(Options options) {
@@ -123,7 +124,8 @@ int main(int argc, char** argv) {
     Options options;
     app.add_option("--out", options.out, "folder for results.csv")->required();
     app.add_flag("--quick", options.quick, "a small subset that finishes in under a minute");
-    app.add_option("--plan", options.plan, "full, quick or smoke (seconds: what the tests run)")
+    app.add_option("--plan", options.plan, "full, quick, smoke (seconds: what the tests run), targets (issues 12 and 13's "
+                   "figures: scripts/bench-lavapipes) or targets-smoke (the same on tiny scenes)")
         ->capture_default_str();
     std::string peerNames;
     for (const std::string& name : defaultPeers()) peerNames += (peerNames.empty() ? "" : ", ") + name;

@@ -20,6 +20,7 @@ struct RenderRecord {
     double buildMs = 0;     // an acceleration structure built within the render (embree's)
     double pipelineMs = 0;  // kernel preparation, once per method and backend
     std::uint64_t primaryRays = 0, refinedPixels = 0;
+    std::uint64_t retracedPixels = 0;  // pixels float was unsure of, traced again in double (auto)
     std::uint64_t sphereTests = 0;  // ray-sphere tests, where the peer counts them (tutorial)
 };
 
@@ -33,6 +34,7 @@ struct Measurement {
     double buildMedianMs = 0;  // the peer's own BVH build within each render, apart from the trace
     double setupMs = 0, pipelineMs = 0, firstDispatchMs = 0;  // one-off costs of peer, method
     std::uint64_t primaryRays = 0, refinedPixels = 0;
+    std::uint64_t retracedPixels = 0;  // auto: pixels traced again in double
     std::uint64_t sphereTests = 0;  // where the peer counts them (tutorial)
     double loadAverage = 0;  // the host's 1-minute load when the case began: is it shared?
     std::optional<ImageError> numerical;  // against the reference method, same samples

@@ -15,7 +15,21 @@ struct Size {
     int width, height;
 };
 
-// What a plan measures; the three plans differ only in these numbers.
+// The figures issues 12 and 13 set targets for (bench/plot.py's targets table), at 1 spp on every
+// peer and method unless said: the default scene, random scenes, the stress scenes; on the default
+// scene gpu and cpu, seed and auto, also at costGrid^2 samples and adaptive (what samples cost);
+// the cpu peer on one thread, seed and auto, on the default and random scenes (against the
+// tutorial's one thread).
+struct TargetSpec {
+    bool defaultScene = false;    // scenes/codermind.txt
+    std::vector<int> spheres;     // random scenes at `size`, spheres-N as the full plan names them
+    Size size{640, 480};
+    bool stress = false;          // every file in the --scenes folder's stress/, errors against double
+    int costGrid = 4;
+    Size fileSize{0, 0};          // scenes from files cropped to this size; 0: their own
+};
+
+// What a plan measures; the plans differ only in these numbers.
 struct Spec {
     bool defaultScene;              // scenes/codermind.txt
     std::vector<int> headlineSpheres;  // random scenes at headlineSize
@@ -29,6 +43,7 @@ struct Spec {
     std::vector<Size> sizes;        // the image-size scaling, with scalingSpheres
     int scalingSpheres;
     RepeatRule repeat;
+    TargetSpec targets{};
 };
 
 Spec specFor(const std::string& name) {
@@ -69,7 +84,28 @@ Spec specFor(const std::string& name) {
                 .sizes = {{32, 24}, {48, 32}},
                 .scalingSpheres = 8,
                 .repeat = {.minRuns = 2, .minSeconds = 0, .maxRuns = 2}};
-    throw InputError("unknown plan '" + name + "' (known: full, quick, smoke)");
+    if (name == "targets" || name == "targets-smoke") {
+        const bool smoke = name == "targets-smoke";
+        return {.defaultScene = false,
+                .headlineSpheres = {},
+                .headlineSize = {0, 0},
+                .grids = {},
+                .thresholds = {},
+                .referenceGrid = 1,
+                .sphereCounts = {},
+                .scalingSize = {0, 0},
+                .sizes = {},
+                .scalingSpheres = 0,
+                .repeat = smoke ? RepeatRule{.minRuns = 1, .minSeconds = 0, .maxRuns = 1}
+                                : RepeatRule{.minRuns = 1, .minSeconds = 1, .maxRuns = 7},
+                .targets = {.defaultScene = true,
+                            .spheres = smoke ? std::vector<int>{8, 64} : std::vector<int>{512, 4096},
+                            .size = smoke ? Size{48, 32} : Size{640, 480},
+                            .stress = true,
+                            .costGrid = smoke ? 2 : 4,
+                            .fileSize = smoke ? Size{48, 32} : Size{0, 0}}};
+    }
+    throw InputError("unknown plan '" + name + "' (known: full, quick, smoke, targets, targets-smoke)");
 }
 
 Scene random(int spheres, Size size) {
@@ -121,6 +157,41 @@ public:
         }
     }
 
+    // Every peer and method at 1 spp; with errors the reference peer's reference method first,
+    // which the others are measured against (numerically only: no converged image).
+    std::size_t addOneSample(const char* group, const std::string& name, Scene scene, bool errors) {
+        const std::size_t index = addScene(name, std::move(scene));
+        const Method reference = referenceMethod();
+        if (errors) add(group, index, referencePeer, reference, {}, true);
+        for (const std::string& peer : peers_) {
+            if (peerNamed(peer).ownArithmetic) {
+                add(group, index, peer, reference, {}, errors);
+                continue;
+            }
+            for (const MethodInfo& method : allMethods())
+                if (!errors || peer != referencePeer || method.method != reference)
+                    add(group, index, peer, method.method, {}, errors);
+        }
+        return index;
+    }
+
+    // This program's backends, seed and auto (the default), at more than one sample: what a
+    // sample costs against the scene's 1-spp cases.
+    void addSamplingCost(std::size_t scene, int grid) {
+        for (const std::string& peer : peers_)
+            if (!peerNamed(peer).ownArithmetic)
+                for (const Method method : {Method::seed, Method::automatic})
+                    for (const Sampling& s : {Sampling{.gridSize = grid}, Sampling{.adaptive = true}})
+                        add(groupSamples, scene, peer, method, s, false);
+    }
+
+    // The CPU backend on one thread, seed and auto, against the tutorial's one thread.
+    void addOneThread(std::size_t scene) {
+        if (std::find(peers_.begin(), peers_.end(), referencePeer) == peers_.end()) return;
+        for (const Method method : {Method::seed, Method::automatic})
+            add(groupOneThread, scene, referencePeer, method, {}, false, Accel::automatic, 1);
+    }
+
 private:
     std::size_t addScene(const std::string& name, Scene scene) {
         scene.source = name;
@@ -128,19 +199,47 @@ private:
         return plan_.scenes.size() - 1;
     }
     void add(const char* group, std::size_t scene, const std::string& peer, Method method,
-             const Sampling& sampling, bool errors, Accel accel = Accel::automatic) {
+             const Sampling& sampling, bool errors, Accel accel = Accel::automatic, unsigned threads = 0) {
         plan_.cases.push_back({.group = group,
                                .scene = scene,
                                .peer = peer,
                                .method = method,
                                .accel = accel,
                                .sampling = sampling,
-                               .errors = errors});
+                               .errors = errors,
+                               .threads = threads});
     }
 
     Plan& plan_;
     const std::vector<std::string>& peers_;
 };
+
+Scene cropped(Scene scene, Size size) {
+    if (size.width > 0) {
+        scene.width = size.width;
+        scene.height = size.height;
+    }
+    return scene;
+}
+
+void addTargets(Builder& builder, const TargetSpec& targets, const std::filesystem::path& scenesDirectory) {
+    const std::size_t defaultScene = builder.addOneSample(
+        groupDefaultScene, "codermind", cropped(loadScene(scenesDirectory / "codermind.txt"), targets.fileSize), false);
+    builder.addSamplingCost(defaultScene, targets.costGrid);
+    builder.addOneThread(defaultScene);
+    for (int spheres : targets.spheres)
+        builder.addOneThread(
+            builder.addOneSample(groupSpheres, "spheres-" + std::to_string(spheres), random(spheres, targets.size), false));
+    if (!targets.stress) return;
+    std::vector<std::filesystem::path> files;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(scenesDirectory / "stress", error))
+        if (entry.path().extension() == ".txt") files.push_back(entry.path());
+    if (error) throw InputError((scenesDirectory / "stress").string() + ": " + error.message());
+    std::sort(files.begin(), files.end());
+    for (const std::filesystem::path& file : files)
+        builder.addOneSample(groupStress, file.stem().string(), cropped(loadScene(file), targets.fileSize), true);
+}
 
 }  // namespace
 
@@ -169,11 +268,17 @@ Plan makePlan(const std::string& name, const std::vector<std::string>& peers,
     for (const std::string& peer : peers) peerNamed(peer);  // refuse unknown names now
     Plan plan{.name = name, .referenceGrid = spec.referenceGrid, .repeat = spec.repeat};
     Builder builder(plan, peers);
+    const TargetSpec& targets = spec.targets;
     if (!userScenes.empty()) {
-        for (const std::filesystem::path& file : userScenes)
-            builder.addAccuracyScene(sceneName(file, plan), loadScene(file), spec);
+        for (const std::filesystem::path& file : userScenes) {
+            if (targets.defaultScene)  // the targets plans: as a stress scene is
+                builder.addOneSample(groupStress, sceneName(file, plan), loadScene(file), true);
+            else
+                builder.addAccuracyScene(sceneName(file, plan), loadScene(file), spec);
+        }
         return plan;
     }
+    if (targets.defaultScene) addTargets(builder, targets, scenesDirectory);
     if (spec.defaultScene)
         builder.addAccuracyScene("codermind", loadScene(scenesDirectory / "codermind.txt"), spec);
     for (int spheres : spec.headlineSpheres)

@@ -24,6 +24,12 @@ inline constexpr const char* groupAccuracy = "accuracy";    // speed against acc
 inline constexpr const char* groupThreshold = "threshold";  // adaptive sampling's threshold
 inline constexpr const char* groupSpheres = "spheres";      // time against sphere count
 inline constexpr const char* groupPixels = "pixels";        // time against image size
+// The targets plan's (issues 12 and 13): the default scene at 1 spp, the stress scenes, what
+// more samples cost, and the CPU backend on one thread against the tutorial's one thread.
+inline constexpr const char* groupDefaultScene = "default-scene";
+inline constexpr const char* groupStress = "stress";
+inline constexpr const char* groupSamples = "samples";
+inline constexpr const char* groupOneThread = "one-thread";
 
 struct BenchCase {
     std::string group;
@@ -33,6 +39,7 @@ struct BenchCase {
     Accel accel = Accel::automatic;
     Sampling sampling;
     bool errors = false;  // compared with the scene's references (the scaling cases are not)
+    unsigned threads = 0;  // the CPU threads of this case alone; 0: the run's --threads
 };
 
 // Runs after the warm-up: at least minRuns, then more while under minSeconds and maxRuns.
@@ -50,7 +57,9 @@ struct Plan {
     RepeatRule repeat;
 };
 
-// "full", "quick" (under a minute here) or "smoke" (seconds: what the tests run). With
+// "full", "quick" (under a minute here), "smoke" (seconds: what the tests run), "targets" (the
+// figures issues 12 and 13 set targets for) or "targets-smoke" (the same cases on tiny scenes:
+// what the tests run of it). With
 // userScenes, those scene files instead of the plan's scenes, each with its references against
 // every peer, method and the plan's samplings (named by their file names); a bad file is an
 // InputError naming its file and line.

@@ -16,7 +16,8 @@ public:
                 .wallMs = report.renderMs + report.readbackMs,
                 .pipelineMs = report.pipelineMs,
                 .primaryRays = report.primaryRays,
-                .refinedPixels = report.refinedPixels};
+                .refinedPixels = report.refinedPixels,
+                .retracedPixels = report.tally.traced64};
     }
     std::string deviceName() const override { return backend_->deviceName(); }
     std::string driverName() const override { return backend_->driverName(); }

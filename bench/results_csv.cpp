@@ -89,11 +89,14 @@ const std::vector<Column>& columns() {
              return number(double(r.m.primaryRays) / (double(r.scene().width) * r.scene().height));
          }},
         {"refined_pixels", [](const Row& r) { return integer(r.m.refinedPixels); }},
+        {"retraced_pixels", [](const Row& r) {
+             return r.ownArithmetic() ? std::string() : integer(r.m.retracedPixels);
+         }},
         {"sphere_tests", [](const Row& r) { return r.m.sphereTests ? integer(r.m.sphereTests) : std::string(); }},
         {"fma_per_s", [](const Row& r) { return number(r.run.fmaPerSecond); }},
         {"reference_spp", [](const Row& r) {
-             return r.m.what.errors ? integer(std::uint64_t(r.plan.referenceGrid * r.plan.referenceGrid))
-                                    : std::string();
+             return r.m.sampling ? integer(std::uint64_t(r.plan.referenceGrid * r.plan.referenceGrid))
+                                 : std::string();
          }},
         {"num_bad_fraction", [](const Row& r) {
              return ifError(r.m.numerical, [](const ImageError& e) { return number(e.badFraction); });

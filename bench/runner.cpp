@@ -45,12 +45,19 @@ double median(std::vector<double> values) {
 
 Runner::Runner(const Plan& plan, PeerOptions options) : plan_(plan), options_(std::move(options)) {}
 
-Runner::PeerState& Runner::peer(const std::string& name) {
-    auto found = peers_.find(name);
+PeerOptions Runner::optionsFor(unsigned threads) const {
+    PeerOptions options = options_;
+    if (threads) options.threads = threads;
+    return options;
+}
+
+Runner::PeerState& Runner::peer(const std::string& name, unsigned threads) {
+    auto found = peers_.find({name, threads});
     if (found != peers_.end()) return found->second;
     const Timer setup;
-    std::unique_ptr<Renderer> renderer = peerNamed(name).make(options_);
-    return peers_.emplace(name, PeerState{std::move(renderer), setup.milliseconds(), {}}).first->second;
+    std::unique_ptr<Renderer> renderer = peerNamed(name).make(optionsFor(threads));
+    return peers_.emplace(std::pair{name, threads}, PeerState{std::move(renderer), setup.milliseconds(), {}})
+        .first->second;
 }
 
 double Runner::raysPerPixel(const BenchCase& c) const {
@@ -62,7 +69,7 @@ void Runner::calibrate() {
     const Scene probe = randomScene({.seed = 2, .spheres = 64, .width = 160, .height = 120});
     const Scene tiny = randomScene({.seed = 2, .spheres = 1, .width = 8, .height = 8});
     for (const BenchCase& c : plan_.cases) {
-        PeerState& state = peer(c.peer);
+        PeerState& state = peer(c.peer, c.threads);
         if (state.methods.contains(c.method)) continue;
         const RenderChoice one{.method = c.method};
         const RenderRecord first = state.renderer->render(probe, one);
@@ -91,7 +98,7 @@ void Runner::calibrate() {
 }
 
 double Runner::onceSeconds(const BenchCase& c) const {
-    const OneOff& o = peers_.at(c.peer).methods.at(c.method);
+    const OneOff& o = peers_.at({c.peer, c.threads}).methods.at(c.method);
     return o.secondsPerWork * work(plan_.scenes[c.scene].scene, raysPerPixel(c)) +
            o.secondsPerDispatch * dispatches(c.sampling);
 }
@@ -116,7 +123,7 @@ const Image* Runner::reference(std::size_t scene, const std::string& key) const 
 }
 
 Measurement Runner::run(const BenchCase& c) {
-    PeerState& state = peer(c.peer);
+    PeerState& state = peer(c.peer, c.threads);
     Renderer& renderer = *state.renderer;
     const Scene& scene = plan_.scenes[c.scene].scene;
     const RenderChoice choice{.method = c.method, .accel = c.accel, .sampling = c.sampling};
@@ -143,7 +150,7 @@ Measurement Runner::run(const BenchCase& c) {
         .what = c,
         .device = renderer.deviceName(),
         .driver = renderer.driverName(),
-        .threads = peerNamed(c.peer).threads(renderer, options_),
+        .threads = peerNamed(c.peer).threads(renderer, optionsFor(c.threads)),
         .runs = int(traces.size()),
         .medianMs = median(traces),
         .minMs = *std::min_element(traces.begin(), traces.end()),
@@ -155,6 +162,7 @@ Measurement Runner::run(const BenchCase& c) {
         .firstDispatchMs = oneOff.firstDispatchMs,
         .primaryRays = last.primaryRays,
         .refinedPixels = last.refinedPixels,
+        .retracedPixels = last.retracedPixels,
         .sphereTests = last.sphereTests,
         .loadAverage = load,
     };
@@ -164,12 +172,12 @@ Measurement Runner::run(const BenchCase& c) {
     const bool isReference = c.peer == referencePeer && c.method == referenceMethod();
     const std::string key = c.group == std::string(groupReference) ? "converged" : samplingKey(c.sampling);
     if (isReference) references_[{c.scene, key}] = image;
+    // A plan without a converged image (the targets plans) measures the numerical error alone.
     const Image* numerical = reference(c.scene, key);
     const Image* converged = reference(c.scene, "converged");
-    if (!numerical || !converged)
-        throw RuntimeError("the plan measured " + plan_.scenes[c.scene].name + " before its reference");
+    if (!numerical) throw RuntimeError("the plan measured " + plan_.scenes[c.scene].name + " before its reference");
     m.numerical = compareImages(image, *numerical);
-    m.sampling = compareImages(image, *converged);
+    if (converged) m.sampling = compareImages(image, *converged);
     return m;
 }
 

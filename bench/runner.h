@@ -35,14 +35,17 @@ private:
         double setupMs = 0;
         std::map<Method, OneOff> methods;
     };
-    PeerState& peer(const std::string& name);
+    // One renderer per peer and thread count: a case's own threads (BenchCase::threads) get
+    // their own.
+    PeerState& peer(const std::string& name, unsigned threads = 0);
+    PeerOptions optionsFor(unsigned threads) const;
     double raysPerPixel(const BenchCase& c) const;  // measured for adaptive by calibrate()
     double onceSeconds(const BenchCase& c) const;    // one render of the case, estimated
     const Image* reference(std::size_t scene, const std::string& key) const;
 
     const Plan& plan_;
     PeerOptions options_;
-    std::map<std::string, PeerState> peers_;
+    std::map<std::pair<std::string, unsigned>, PeerState> peers_;
     std::map<std::pair<std::size_t, std::string>, Image> references_;
     std::map<std::pair<std::size_t, float>, double> adaptiveRays_;  // (scene, threshold)
 };
