@@ -3,9 +3,11 @@
 
     bench/plot.py DIR/results.csv [MORE.csv ...] --out DIR [--markdown docs/benchmarks.md]
 
-writes, in DIR, speed_accuracy, scaling and peer_ratio as .png and .svg, and the tables as
-tables.md; with --markdown, the tables replace instead what stands between the markers
-<!-- tables:begin --> and <!-- tables:end --> in that file.
+writes, in DIR, speed_accuracy, scaling and peer_ratio as .png and .svg (each where the plan
+has its rows), and the tables as tables.md: the plan's tables, then issues 12 and 13's targets
+and auto against seed and robust (bench/plot_targets.py); with --markdown, they replace instead
+what stands between the markers <!-- tables:begin --> and <!-- tables:end -->, and
+<!-- targets:begin --> and <!-- targets:end -->, in that file (--blocks: only those named).
 Several CSVs (runs on two drivers, say: raytrace-bench --driver) are charted side by side: a
 peer whose driver or device differs between them is named by it, "gpu (Mesa 25.0.7)"; a peer
 measured alike in several files keeps the first file's rows.
@@ -26,6 +28,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after choosing the backend)
 import matplotlib.ticker  # noqa: E402
 
+import plot_targets  # noqa: E402  (bench/plot_targets.py, beside this file)
+
 # The targets drawn on the speed-against-accuracy chart (docs/benchmarks.md says why):
 # numerical, the accuracy issue's: at most 0.01 % of pixels more than one step from the
 # reference method with the same samples; sampling: a PSNR of at least 50 dB against the
@@ -41,7 +45,7 @@ NUMBERS = {"width", "height", "spheres", "median_ms", "min_ms", "max_ms", "wall_
 OPTIONAL_NUMBERS = {"threshold", "threads", "reference_spp", "num_bad_fraction", "num_max_step",
                     "num_psnr_db", "bad_fraction", "max_step", "psnr_db", "sphere_tests"}
 # Columns that later versions of raytrace-bench added: an older CSV without them still reads.
-LATER_NUMBERS = {"build_ms"}
+LATER_NUMBERS = {"build_ms", "retraced_pixels"}
 TEXT = {"plan", "date", "commit", "host_cpu", "group", "scene", "peer", "device", "driver",
         "method", "accel", "reference_method", "spp"}
 # A ray-sphere test (the tutorial's hitSphere: a difference, two dot products, a square and a
@@ -172,6 +176,13 @@ def colours(names):
     return {name: cycle[i % len(cycle)] for i, name in enumerate(sorted(names))}
 
 
+def skipped(name, why):
+    """A plan without the rows a chart needs (the targets plan has no accuracy group): no chart,
+    and a line saying so."""
+    print(f"plot.py: {why}: no {name} chart", file=sys.stderr)
+    return False
+
+
 def save(figure, out, name):
     for extension in ("png", "svg"):
         figure.savefig(os.path.join(out, f"{name}.{extension}"), dpi=110,
@@ -193,7 +204,7 @@ def speed_accuracy(rows, out):
     sweep = [r for r in rows if r["group"] == "threshold" and r["bad_fraction"] is not None]
     scenes = list(dict.fromkeys(r["scene"] for r in accuracy))
     if not scenes:
-        raise InputError("no rows of group 'accuracy' with errors: nothing to chart")
+        return skipped("speed_accuracy", "no rows of group 'accuracy' with errors")
     colour = colours({method_key(r) for r in accuracy})
     panels = [("bad_fraction", "pixels > 1 step from the converged image", True, None),
               ("psnr_db", "PSNR against the converged image (dB)", False, SAMPLING_TARGET_PSNR),
@@ -281,7 +292,7 @@ def scaling(rows, out):
               ("pixels", "pixels", lambda r: r["width"] * r["height"], "pixels (width × height)")]
     present = [g for g in groups if any(r["group"] == g[0] for r in rows)]
     if not present:
-        raise InputError("no rows of group 'spheres' or 'pixels': nothing to chart")
+        return skipped("scaling", "no rows of group 'spheres' or 'pixels'")
     figure, axes = plt.subplots(1, len(present), figsize=(6.5 * len(present), 5.2), squeeze=False)
     for ax, (group, _, x_of, x_label) in zip(axes[0], present):
         here = [r for r in rows if r["group"] == group and shown_in_scaling(group, r)]
@@ -318,7 +329,7 @@ def ratio_rows(rows):
     """(label, gpu ms / cpu ms, spp) for every case measured on both peers."""
     by_case = defaultdict(dict)
     for r in rows:
-        if r["group"] in ("reference", "threshold"):
+        if r["group"] in ("reference", "threshold", "one-thread"):
             continue
         by_case[(r["scene"], r["method"], r["accel"], r["spp"])][r["peer"]] = r["median_ms"]
     result = []
@@ -335,7 +346,7 @@ def ratio_rows(rows):
 def peer_ratio(rows, out):
     bars = ratio_rows(rows)
     if not bars:
-        raise InputError("no case measured on both gpu and cpu: nothing to chart")
+        return skipped("peer_ratio", "no case measured on both gpu and cpu")
     figure, ax = plt.subplots(figsize=(9, 0.32 * len(bars) + 2.2))
     colour = colours({spp for _, _, spp in bars})
     labels = [label for label, _, _ in bars]
@@ -455,19 +466,32 @@ def peer_table(rows):
     return lines
 
 
-BEGIN, END = "<!-- tables:begin -->", "<!-- tables:end -->"
+BLOCKS = ("tables", "targets")
 
 
-def replace_tables(path, text):
+def markers(block):
+    return f"<!-- {block}:begin -->", f"<!-- {block}:end -->"
+
+
+def replace_tables(path, texts):
+    """Puts each block's text between its markers; a block whose markers the file lacks is left
+    out, and a file with none of them is bad input."""
     try:
         with open(path) as f:
             document = f.read()
     except OSError as error:
         raise InputError(f"{path}: {error.strerror}")
-    start, end = document.find(BEGIN), document.find(END)
-    if start < 0 or end < start:
-        raise InputError(f"{path}: no {BEGIN} ... {END} markers to put the tables between")
-    updated = document[:start + len(BEGIN)] + "\n" + text + document[end:]
+    updated, replaced = document, 0
+    for block, text in texts.items():
+        begin, end = markers(block)
+        start, stop = updated.find(begin), updated.find(end)
+        if start < 0 or stop < start:
+            continue
+        updated = updated[:start + len(begin)] + "\n" + text + updated[stop:]
+        replaced += 1
+    if not replaced:
+        wanted = " or ".join(" ... ".join(markers(block)) for block in texts)
+        raise InputError(f"{path}: no {wanted} markers to put the tables between")
     temporary = path + ".tmp"
     with open(temporary, "w") as f:
         f.write(updated)
@@ -478,20 +502,28 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("results", nargs="+", help="results.csv from raytrace-bench; several: side by side")
     parser.add_argument("--out", required=True, help="folder for the charts and tables.md")
-    parser.add_argument("--markdown", help="a Markdown file whose tables section to replace")
+    parser.add_argument("--markdown", help="a Markdown file whose tables sections to replace")
+    parser.add_argument("--blocks", default=",".join(BLOCKS),
+                        help="which marked sections --markdown replaces: tables (the plan's tables), "
+                             "targets (issues 12 and 13's targets and auto's table)")
     args = parser.parse_args()
     try:
-        rows = merge([read_results(path) for path in args.results])
+        blocks = args.blocks.split(",")
+        unknown = [b for b in blocks if b not in BLOCKS]
+        if unknown:
+            raise InputError(f"--blocks: unknown section '{unknown[0]}' (known: {', '.join(BLOCKS)})")
+        runs = [read_results(path) for path in args.results]
+        rows = merge(runs)
         os.makedirs(args.out, exist_ok=True)
         speed_accuracy(rows, args.out)
         scaling(rows, args.out)
         peer_ratio(rows, args.out)
-        text = tables(rows)
+        texts = {"tables": tables(rows), "targets": plot_targets.tables(runs, rows)}
         if args.markdown:
-            replace_tables(args.markdown, text)
+            replace_tables(args.markdown, {b: texts[b] for b in blocks})
         else:
             with open(os.path.join(args.out, "tables.md"), "w") as f:
-                f.write(text)
+                f.write(texts["tables"] + "\n" + texts["targets"])
     except InputError as error:
         print(f"plot.py: {error}", file=sys.stderr)
         return 2
