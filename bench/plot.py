@@ -109,6 +109,8 @@ def merge(runs):
     drivers, devices = defaultdict(set), defaultdict(set)
     for rows in runs:
         for r in rows:
+            if r["group"] == "one-thread":  # its device names its own thread count, by design
+                continue
             drivers[r["peer"]].add(r["driver"])
             devices[r["peer"]].add(r["device"])
     merged, seen = [], set()

@@ -189,7 +189,8 @@ def target_auto_doubt(rows):
     w = worst(stress)
     figure = (f"stress: retraced ÷ max(1, robust's bad pixels) worst {ratio_text(w)}; dense: "
               f"{'not measured' if worst_share is None else f'{100 * worst_share[0]:.2f} % ({worst_share[1]})'}"
-              f"; auto's pixels > 1 step off double on the stress scenes: {bad_auto} (cpu)")
+              f"; auto's pixels > 1 step off double on the stress scenes (cpu): "
+              f"{bad_auto if stress else 'not measured'}")
     if w is None or worst_share is None:
         return figure, "not measured"
     return figure, "met" if w[0] <= 10 and worst_share[0] <= 0.01 and bad_auto == 0 else "not met"
@@ -235,6 +236,11 @@ def targets_table(runs):
     return lines
 
 
+def time_cell(value):
+    """Milliseconds to 3 significant figures, whole ones from 100 on."""
+    return "" if value is None else (f"{value:.0f}" if value >= 100 else f"{value:.3g}")
+
+
 def auto_table(rows):
     """Every scene's 1-spp times of seed, robust, double and auto on each backend peer, auto's
     ratios, its share of pixels traced in double and its pixels more than a step off double."""
@@ -253,7 +259,7 @@ def auto_table(rows):
             pixels = auto["width"] * auto["height"]
             retraced = auto.get("retraced_pixels")
             bad = auto["num_bad_fraction"]
-            cells = ["" if t is None else f"{t:.1f}" for t in times]
+            cells = [time_cell(t) for t in times]
             cells += ["" if r is None else f"{r:.2f}" for r in (ratio(times[3], times[0]), ratio(times[3], times[1]))]
             cells += ["" if retraced is None else f"{100 * retraced / pixels:.2f}",
                       "" if bad is None else f"{round(bad * pixels)}"]
