@@ -1,10 +1,15 @@
-// bench/plot.py, run by Debian's python3 as the README says, on a small results.csv that
-// raytrace-bench wrote (tests/data/bench_results.csv, from `raytrace-bench --quick`).
+// bench/plot.py, run by Debian's python3 as the README says, on small results.csv files that
+// raytrace-bench wrote: tests/data/bench_results.csv, from `raytrace-bench --quick`, and
+// tests/data/bench_targets.csv, from `raytrace-bench --plan targets-smoke` with two of its
+// stress scenes kept (grazing-rows, huge-floor-1e7).
 #include "support.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
 
 namespace rt {
 namespace {
@@ -12,6 +17,67 @@ namespace {
 const std::string python = "/usr/bin/python3";
 const std::string plot = (test::sourceDirectory() / "bench/plot.py").string();
 const std::string results = (test::sourceDirectory() / "tests/data/bench_results.csv").string();
+const std::string targets = (test::sourceDirectory() / "tests/data/bench_targets.csv").string();
+
+// The cells of the Markdown table row that starts with `start` ("| 12.1 |"), trimmed; empty
+// where there is none.
+std::vector<std::string> tableRow(const std::string& tables, const std::string& start) {
+    const std::size_t at = tables.find("\n" + start);
+    if (at == std::string::npos) return {};
+    const std::string line = tables.substr(at + 1, tables.find('\n', at + 1) - at - 1);
+    std::vector<std::string> cells;
+    std::istringstream in(line.substr(1));
+    for (std::string cell; std::getline(in, cell, '|');) {
+        const std::size_t first = cell.find_first_not_of(' ');
+        cells.push_back(first == std::string::npos ? "" : cell.substr(first, cell.find_last_not_of(' ') - first + 1));
+    }
+    return cells;
+}
+
+using CsvRow = std::map<std::string, std::string>;
+
+std::vector<CsvRow> readRows(const std::string& csv) {
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    const std::vector<std::string> header = test::splitCsvLine(line);
+    std::vector<CsvRow> rows;
+    while (std::getline(in, line)) {
+        const std::vector<std::string> fields = test::splitCsvLine(line);
+        CsvRow row;
+        for (std::size_t i = 0; i < header.size() && i < fields.size(); ++i) row[header[i]] = fields[i];
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+// The same CSV with every gpu row on another driver and `speedUp` times faster.
+std::string fasterGpuOnMesa25(const std::string& csv, double speedUp) {
+    std::istringstream in(csv);
+    std::string line, out;
+    std::getline(in, line);
+    const std::vector<std::string> header = test::splitCsvLine(line);
+    out = line + "\n";
+    const auto column = [&](const char* name) {
+        return std::size_t(std::find(header.begin(), header.end(), name) - header.begin());
+    };
+    while (std::getline(in, line)) {
+        std::vector<std::string> fields = test::splitCsvLine(line);
+        if (fields[column("peer")] == "gpu") {
+            fields[column("driver")] = "llvmpipe Mesa 25.0.7-2~bpo12+1 (LLVM 15.0.6)";
+            for (const char* time : {"median_ms", "min_ms", "max_ms"})
+                fields[column(time)] = std::to_string(std::stod(fields[column(time)]) / speedUp);
+        }
+        out += test::joinCsvLine(fields) + "\n";
+    }
+    return out;
+}
+
+std::string twoDecimals(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", value);
+    return text;
+}
 
 TEST(Plot, DrawsTheThreeChartsAsPngAndSvgAndWritesTheTables) {
     const test::TemporaryDirectory directory;
@@ -96,6 +162,91 @@ TEST(Plot, NamesTheFileAndLineOfBadInput) {
                                                 directory.path().string()});
     EXPECT_EQ(word.exitCode, 2);
     EXPECT_NE(word.err.find("word.csv:3: median_ms 'fast' is not a number"), std::string::npos) << word.err;
+}
+
+// Each target is judged per results file: the same run with the gpu 1000 times faster meets
+// the targets about the gpu's speed, and leaves those that do not depend on it as they were.
+TEST(PlotTargets, JudgesEachTargetPerDriverFromTheData) {
+    const test::TemporaryDirectory directory;
+    test::writeText(directory / "mesa25.csv", fasterGpuOnMesa25(test::readText(targets), 1000));
+    const auto result = test::runProgram(
+        python, {plot, targets, (directory / "mesa25.csv").string(), "--out", directory.path().string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::string tables = test::readText(directory / "tables.md");
+    EXPECT_NE(tables.find("| target | asks | Mesa 22.3.6, 256 bits | met? | Mesa 25.0.7, 256 bits | met? |"),
+              std::string::npos) << tables;
+    for (const char* target : {"12.1", "12.2", "12.3", "12.4", "12.5", "12.6", "12.7", "13 time", "13 doubt"})
+        EXPECT_EQ(tableRow(tables, std::string("| ") + target + " |").size(), 6u) << target << "\n" << tables;
+    // The fixture's gpu is slower than its cpu and than Embree; 1000 times faster it is not.
+    for (const char* target : {"| 12.1 |", "| 12.2 |"}) {
+        const std::vector<std::string> row = tableRow(tables, target);
+        ASSERT_EQ(row.size(), 6u) << target;
+        EXPECT_EQ(row[3], "**not met**") << target << ": " << row[2];
+        EXPECT_EQ(row[5], "**met**") << target << ": " << row[4];
+    }
+    // auto against seed: the cpu's huge floor (auto traces every pixel in double) fails it on both.
+    const std::vector<std::string> time = tableRow(tables, "| 13 time |");
+    ASSERT_EQ(time.size(), 6u);
+    EXPECT_EQ(time[3], "**not met**");
+    EXPECT_EQ(time[5], "**not met**");
+    EXPECT_NE(time[2].find("(huge-floor-1e7 cpu)"), std::string::npos) << time[2];
+    EXPECT_NE(tableRow(tables, "| 12.6 |")[2].find("scripts/measure-startup"), std::string::npos);
+}
+
+TEST(PlotTargets, TablesAutoAgainstSeedAndRobustOnEveryScene) {
+    const test::TemporaryDirectory directory;
+    const auto result = test::runProgram(python, {plot, targets, "--out", directory.path().string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::string all = test::readText(directory / "tables.md");
+    ASSERT_NE(all.find("### auto against seed and robust (1 spp)"), std::string::npos) << all;
+    const std::string tables = all.substr(all.find("### auto against seed and robust (1 spp)"));
+    std::map<std::pair<std::string, std::string>, CsvRow> cpu;  // (scene, method): the cpu's 1-spp row
+    for (const CsvRow& row : readRows(test::readText(targets)))
+        if (row.at("peer") == "cpu" && row.at("spp") == "1" && row.at("group") != "one-thread")
+            cpu[{row.at("scene"), row.at("method")}] = row;
+    for (const char* scene : {"codermind", "spheres-8", "spheres-64", "grazing-rows", "huge-floor-1e7"}) {
+        const std::vector<std::string> row = tableRow(tables, std::string("| ") + scene + " | cpu |");
+        ASSERT_EQ(row.size(), 10u) << scene << "\n" << tables;
+        const CsvRow& autoRow = cpu.at({scene, "auto"});
+        const double autoMs = std::stod(autoRow.at("median_ms"));
+        EXPECT_EQ(row[6], twoDecimals(autoMs / std::stod(cpu.at({scene, "seed"}).at("median_ms")))) << scene;
+        EXPECT_EQ(row[7], twoDecimals(autoMs / std::stod(cpu.at({scene, "robust"}).at("median_ms")))) << scene;
+        const double pixels = std::stod(autoRow.at("width")) * std::stod(autoRow.at("height"));
+        EXPECT_EQ(row[8], twoDecimals(100 * std::stod(autoRow.at("retraced_pixels")) / pixels)) << scene;
+        // Errors against double are measured on the stress scenes only.
+        EXPECT_EQ(row[9].empty(), autoRow.at("num_bad_fraction").empty()) << scene;
+    }
+    EXPECT_EQ(tableRow(tables, "| huge-floor-1e7 | cpu |")[8], "100.00") << "auto doubts every pixel of it";
+    // The one-thread cases are not another cpu row.
+    std::size_t cpuRows = 0;
+    for (std::size_t at = tables.find("| codermind | cpu |"); at != std::string::npos;
+         at = tables.find("| codermind | cpu |", at + 1))
+        ++cpuRows;
+    EXPECT_EQ(cpuRows, 1u);
+}
+
+TEST(PlotTargets, ReplacesOnlyTheMarkedSectionsNamed) {
+    const test::TemporaryDirectory directory;
+    const auto page = directory / "page.md";
+    test::writeText(page, "# Title\n<!-- tables:begin -->\nfull plan\n<!-- tables:end -->\n"
+                          "<!-- targets:begin -->\nstale targets\n<!-- targets:end -->\nprose\n");
+    const auto result = test::runProgram(python, {plot, targets, "--out", directory.path().string(),
+                                                  "--markdown", page.string(), "--blocks", "targets"});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::string text = test::readText(page);
+    EXPECT_NE(text.find("<!-- tables:begin -->\nfull plan\n<!-- tables:end -->"), std::string::npos) << text;
+    EXPECT_EQ(text.find("stale targets"), std::string::npos);
+    EXPECT_NE(text.find("<!-- targets:begin -->\n### Targets (issues 12 and 13)"), std::string::npos) << text;
+    EXPECT_NE(text.find("### auto against seed and robust"), std::string::npos);
+    EXPECT_TRUE(text.ends_with("<!-- targets:end -->\nprose\n"));
+
+    test::writeText(page, "# Title\n<!-- tables:begin -->\n<!-- tables:end -->\n");
+    const auto none = test::runProgram(python, {plot, targets, "--out", directory.path().string(),
+                                                "--markdown", page.string(), "--blocks", "targets"});
+    EXPECT_EQ(none.exitCode, 2);
+    EXPECT_NE(none.err.find("page.md: no <!-- targets:begin --> ... <!-- targets:end --> markers"), std::string::npos)
+        << none.err;
+    EXPECT_EQ(test::readText(page), "# Title\n<!-- tables:begin -->\n<!-- tables:end -->\n");
 }
 
 }  // namespace
