@@ -2,6 +2,7 @@
 // can read, with plausible numbers and the errors the references must have.
 #include "image/compare.h"
 #include "peers.h"
+#include "plan.h"
 #include "scene/parse.h"
 #include "scene/random_scene.h"
 #include "support.h"
@@ -65,7 +66,7 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
           "spheres", "lights", "peer", "device", "driver", "threads", "method", "accel", "reference_method",
           "spp", "threshold", "runs", "median_ms", "min_ms", "max_ms", "wall_median_ms", "build_ms", "setup_ms",
           "pipeline_ms", "first_dispatch_ms", "primary_rays", "rays_per_pixel", "refined_pixels",
-          "sphere_tests", "fma_per_s",
+          "retraced_pixels", "sphere_tests", "fma_per_s",
           "reference_spp", "num_bad_fraction", "num_max_step", "num_psnr_db", "bad_fraction",
           "max_step", "psnr_db"})
         EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
@@ -252,6 +253,129 @@ TEST(BenchInput, RefusesABadSceneOrDriverFileAndWritesNothing) {
     EXPECT_NE(driver.err.find("none.json: --driver: no such Vulkan driver manifest"), std::string::npos)
         << driver.err;
     EXPECT_FALSE(std::filesystem::exists(directory / "results.csv"));
+}
+
+// The targets plan (issues 12 and 13), as built: no rendering.
+TEST(BenchPlan, TheTargetsPlanMeasuresWhatIssues12And13Name) {
+    const std::filesystem::path scenes = RT_SOURCE_DIR "/scenes";
+    const bench::Plan plan = bench::makePlan("targets", bench::defaultPeers(), scenes);
+    EXPECT_EQ(plan.repeat.minRuns, 1);
+    EXPECT_EQ(plan.repeat.maxRuns, 7);
+    std::map<std::string, std::size_t> index;
+    for (std::size_t i = 0; i < plan.scenes.size(); ++i) index[plan.scenes[i].name] = i;
+    const std::vector<std::pair<std::string, int>> benchmarkScenes{{"codermind", 3}, {"spheres-512", 512}, {"spheres-4096", 4096}};
+    for (const auto& [name, spheres] : benchmarkScenes) {
+        ASSERT_TRUE(index.contains(name)) << name;
+        const Scene& scene = plan.scenes[index[name]].scene;
+        EXPECT_EQ(scene.width, 640) << name;
+        EXPECT_EQ(scene.height, 480) << name;
+        EXPECT_EQ(int(scene.spheres.size()), spheres) << name;
+    }
+    // The same random scenes as the full plan's of those names.
+    const bench::Plan full = bench::makePlan("full", {"cpu"}, scenes);
+    for (const char* name : {"spheres-512", "spheres-4096"})
+        for (const bench::BenchScene& s : full.scenes)
+            if (s.name == name) {
+                ASSERT_EQ(s.scene.spheres.size(), plan.scenes[index[name]].scene.spheres.size());
+                EXPECT_EQ(s.scene.spheres.front().center, plan.scenes[index[name]].scene.spheres.front().center);
+            }
+    std::size_t stressFiles = 0;
+    for (const auto& file : std::filesystem::directory_iterator(scenes / "stress")) {
+        ++stressFiles;
+        const std::string name = file.path().stem().string();
+        ASSERT_TRUE(index.contains(name)) << name;
+        EXPECT_EQ(plan.scenes[index[name]].scene.width, loadScene(file.path()).width) << "its own size: " << name;
+    }
+    EXPECT_EQ(plan.scenes.size(), 3 + stressFiles);
+    const auto count = [&](auto&& is) { return std::count_if(plan.cases.begin(), plan.cases.end(), is); };
+    for (const bench::BenchScene& scene : plan.scenes)
+        for (const char* peer : {"gpu", "cpu"})
+            for (const MethodInfo& method : allMethods())
+                EXPECT_EQ(count([&](const bench::BenchCase& c) {
+                              return plan.scenes[c.scene].name == scene.name && c.peer == peer &&
+                                     c.method == method.method && c.sampling == Sampling{} &&
+                                     c.group != std::string(bench::groupOneThread);
+                          }), 1)
+                    << scene.name << " " << peer << " " << method.name;
+    for (const char* peer : {"tutorial", "embree", "embree-single"})
+        EXPECT_EQ(count([&](const bench::BenchCase& c) { return c.peer == peer; }), std::ptrdiff_t(plan.scenes.size()))
+            << peer;
+    // What samples cost: on the default scene, gpu and cpu, seed and auto, 16 spp and adaptive.
+    for (const char* peer : {"gpu", "cpu"})
+        for (const Method method : {Method::seed, Method::automatic})
+            for (const Sampling& sampling : {Sampling{.gridSize = 4}, Sampling{.adaptive = true}})
+                EXPECT_EQ(count([&](const bench::BenchCase& c) {
+                              return c.group == bench::groupSamples && c.peer == peer && c.method == method &&
+                                     c.sampling == sampling && plan.scenes[c.scene].name == "codermind";
+                          }), 1);
+    // The cpu on one thread, seed and auto, on the default and the random scenes; every other
+    // case on the run's threads.
+    for (const bench::BenchCase& c : plan.cases) {
+        const bool alone = c.group == bench::groupOneThread;
+        EXPECT_EQ(c.threads, alone ? 1u : 0u) << c.group;
+        if (alone) {
+            EXPECT_EQ(c.peer, "cpu");
+            EXPECT_TRUE(c.method == Method::seed || c.method == Method::automatic);
+        }
+        // Errors against double on the stress scenes: their reference comes first.
+        EXPECT_EQ(c.errors, c.group == bench::groupStress) << plan.scenes[c.scene].name;
+        if (c.group == bench::groupStress && c.peer == "cpu" && c.method == bench::referenceMethod()) {
+            EXPECT_EQ(&c, &*std::find_if(plan.cases.begin(), plan.cases.end(),
+                                         [&](const bench::BenchCase& o) { return o.scene == c.scene; }));
+        }
+    }
+    EXPECT_EQ(count([](const bench::BenchCase& c) { return c.group == bench::groupOneThread; }), 6);
+}
+
+// The targets plan's cases on tiny scenes, end to end.
+TEST(BenchInput, TheTargetsSmokePlanRecordsThreadsAndRetracedPixels) {
+    const test::TemporaryDirectory directory;
+    const auto result = test::runProgram(RT_BENCH_EXE, {"--plan", "targets-smoke", "--validate", "--peers",
+                                                        "gpu,cpu,tutorial", "--out", directory.path().string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    std::vector<std::string> header;
+    const Table rows = readCsv(test::readText(directory / "results.csv"), header);
+    std::set<std::string> groups;
+    std::map<std::tuple<std::string, std::string, std::string>, std::string> retraced;  // (scene, method, peer)
+    std::size_t doubted = 0;
+    for (const auto& row : rows) {
+        groups.insert(row.at("group"));
+        const bool alone = row.at("group") == bench::groupOneThread;
+        if (row.at("peer") == "cpu") {
+            EXPECT_EQ(number(row, "threads"), alone ? 1 : 2) << row.at("scene");
+        }
+        if (row.at("peer") == "tutorial") {
+            EXPECT_EQ(row.at("retraced_pixels"), "");
+            continue;
+        }
+        const double pixels = number(row, "width") * number(row, "height");
+        if (row.at("method") == "auto") {
+            EXPECT_LE(number(row, "retraced_pixels"), pixels * number(row, "rays_per_pixel"));
+            doubted += number(row, "retraced_pixels") > 0;
+        } else {
+            EXPECT_EQ(number(row, "retraced_pixels"), 0) << row.at("method") << " traces nothing again";
+        }
+        if (row.at("spp") == "1" && !alone)
+            retraced[{row.at("scene"), row.at("method"), row.at("peer")}] = row.at("retraced_pixels");
+        // The stress scenes: errors against double at the same sample, no converged image.
+        EXPECT_EQ(row.at("num_bad_fraction").empty(), row.at("group") != bench::groupStress) << row.at("scene");
+        EXPECT_EQ(row.at("bad_fraction"), "");
+        EXPECT_EQ(row.at("reference_spp"), "");
+        if (row.at("group") == bench::groupStress && row.at("method") == "auto") {
+            EXPECT_LE(number(row, "num_max_step"), 1) << "auto is exact: " << row.at("scene");
+            EXPECT_EQ(number(row, "num_bad_fraction"), 0) << row.at("scene");
+        }
+    }
+    EXPECT_EQ(groups, (std::set<std::string>{"default-scene", "spheres", "samples", "one-thread", "stress"}));
+    EXPECT_GT(doubted, 0u) << "the stress scenes make auto doubt some pixels";
+    if (!test::onHostCpu()) return;
+    std::size_t compared = 0;
+    for (const auto& [key, pixels] : retraced)
+        if (std::get<2>(key) == "gpu") {
+            ++compared;
+            EXPECT_EQ(pixels, retraced.at({std::get<0>(key), std::get<1>(key), "cpu"})) << std::get<0>(key);
+        }
+    EXPECT_GT(compared, 0u);
 }
 
 // The peers through their own interface, in this process.
