@@ -5,7 +5,6 @@ results file (one run on one driver: its figures measured side by side), the aut
 the files' rows merged (a gpu peer per driver)."""
 
 import re
-from collections import defaultdict
 
 BACKENDS = ("gpu", "cpu")
 METHODS = ("seed", "robust", "double", "auto")
