@@ -97,41 +97,29 @@ uvec2 tilePosition() {
     return uvec2(w % groupsX, w / groupsX) * gl_WorkGroupSize.xy + gl_LocalInvocationID.xy;
 }
 
-// RT_SAMPLE_GRID: every cell of the pixel's grid in this one invocation, in the host's order
-// (row by row), summed as one dispatch a sample sums them; for devices without a loop limit.
-uint traceGrid(uvec2 pixel) {
-    const uint n = push.gridSize;
-    SAMPLE_SUM_T s;
-    for (uint k = 0u; spend() && k < n * n; ++k) {
-        uint flags;
-        const VEC3 colour = traceSample(samplePosition(pixel, k % n, k / n, n), flags);
-        addTo(s, colour, flags, k == 0u);
+// The next cell of this invocation's samples, in the host's order, or false when they are
+// done. One dispatch a sample: push's cell, once. RT_SAMPLE_GRID: every cell of the pixel's
+// grid, row by row. RT_SAMPLE_ADAPTIVE: a refined pixel's levels (host/render/supersampling.h's
+// adaptiveLevels): the centre, the rest of the 3 x 3 grid, then, where those nine disagree,
+// the rest of the 9 x 9 grid (every cell but the 3 x 3 cells' centres). `n` and `k` are the
+// grid being walked and the index of its next cell; `s` the samples so far.
+bool nextCell(SAMPLE_SUM_T s, inout uint n, inout uint k, out uvec2 cell) {
+    const bool adaptive = hasFlag(RT_SAMPLE_ADAPTIVE);
+    if (!adaptive && !hasFlag(RT_SAMPLE_GRID)) {
+        cell = uvec2(push.sampleX, push.sampleY);
+        return k++ == 0u;
     }
-    if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;
-    return averagePixel(s);
-}
-
-// RT_SAMPLE_ADAPTIVE: a refined pixel's levels (host/render/supersampling.h's adaptiveLevels)
-// in this one invocation, in the host's order: the centre, the rest of the 3 x 3 grid, then,
-// where those nine disagree, the rest of the 9 x 9 grid (every cell but the 3 x 3 cells'
-// centres); summed as one dispatch a sample sums them. For devices without a loop limit.
-uint traceAdaptive(uvec2 pixel, out uint samples) {
-    SAMPLE_SUM_T s;
-    uint flags;
-    VEC3 colour = traceSample(samplePosition(pixel, 0u, 0u, 1u), flags);
-    addTo(s, colour, flags, true);
-    for (uint n = 3u; spend() && n <= 9u; n *= 3u) {
-        if (n == 9u && samplesAgree(s)) break;
-        for (uint k = 0u; spend() && k < n * n; ++k) {
-            const uint i = k % n, j = k / n;
-            if (i % 3u == 1u && j % 3u == 1u) continue;
-            colour = traceSample(samplePosition(pixel, i, j, n), flags);
-            addTo(s, colour, flags, false);
+    while (spend()) {
+        if (k == n * n) {
+            if (!adaptive || n == 9u || (n == 3u && samplesAgree(s))) return false;
+            n *= 3u;
+            k = 0u;
         }
+        cell = uvec2(k % n, k / n);
+        ++k;
+        if (!adaptive || n == 1u || cell.x % 3u != 1u || cell.y % 3u != 1u) return true;
     }
-    if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;
-    samples = s.samples;
-    return averagePixel(s);
+    return false;
 }
 
 void main() {
@@ -151,19 +139,24 @@ void main() {
     }
     if (hasFlag(RT_SAMPLE_UNSETTLED) && samplesAgree(sums[item])) return;
     loopBudget = push.loopBudget;
-    if (hasFlag(RT_SAMPLE_GRID)) {
-        pixels[item] = traceGrid(pixel);
-        countSamples(push.gridSize * push.gridSize);
+    // Every sample this invocation traces goes through this one loop, so that the method's
+    // code is inlined once: each copy of it costs lavapipe compile time.
+    const bool several = hasFlag(RT_SAMPLE_GRID) || hasFlag(RT_SAMPLE_ADAPTIVE);
+    SAMPLE_SUM_T s;
+    s.samples = 0u;
+    VEC3 colour;
+    uint flags, n = hasFlag(RT_SAMPLE_ADAPTIVE) ? 1u : push.gridSize, k = 0u;
+    uvec2 cell;
+    while (nextCell(s, n, k, cell)) {
+        colour = traceSample(samplePosition(pixel, cell.x, cell.y, n), flags);
+        addTo(s, colour, flags, s.samples == 0u);
+    }
+    if (several) {
+        if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;
+        pixels[item] = averagePixel(s);
+        countSamples(s.samples);
         return;
     }
-    if (hasFlag(RT_SAMPLE_ADAPTIVE)) {
-        uint samples;
-        pixels[item] = traceAdaptive(pixel, samples);
-        countSamples(samples);
-        return;
-    }
-    uint flags;
-    const VEC3 colour = traceSample(samplePosition(pixel, push.sampleX, push.sampleY, push.gridSize), flags);
     countSamples(1u);
     if (hasFlag(RT_SAMPLE_FIRST) && hasFlag(RT_SAMPLE_LAST)) {
         pixels[item] = packPixel(colour, flags);  // one sample: no sum to keep
