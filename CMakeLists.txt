@@ -78,6 +78,10 @@ endfunction()
 rt_add_kernel(traceSeedSpv trace.comp RT_METHOD_SEED)
 rt_add_kernel(traceRobustSpv trace.comp RT_METHOD_REFERENCE)
 rt_add_kernel(traceDoubleSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64)
+# Each method again with its sample loop: a pipeline then holds the method's code once.
+rt_add_kernel(traceSeedLoopSpv trace.comp RT_METHOD_SEED RT_SAMPLE_LOOP)
+rt_add_kernel(traceRobustLoopSpv trace.comp RT_METHOD_REFERENCE RT_SAMPLE_LOOP)
+rt_add_kernel(traceDoubleLoopSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_SAMPLE_LOOP)
 rt_add_kernel(probeLoopLimitSpv probe_loop_limit.comp)
 
 # ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------

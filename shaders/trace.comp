@@ -2,7 +2,8 @@
 // One invocation traces one sample of one item (a pixel of the tile, or of a pixel list)
 // through the whole reflection loop and adds it to the item's sum; the host dispatches sample
 // after sample (host/vulkan/gpu_render_job.cpp). Where the device has no loop limit, one
-// invocation traces all of an item's samples instead (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE). Built once per method: RT_METHOD_SEED (the
+// invocation of the RT_SAMPLE_LOOP build traces all of an item's samples instead
+// (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE). Built once per method: RT_METHOD_SEED (the
 // tutorial), RT_METHOD_REFERENCE (in float, or in double with RT_FLOAT64). The CPU twin is
 // host/cpu/trace.h, function for function.
 #extension GL_GOOGLE_include_directive : require
@@ -97,18 +98,15 @@ uvec2 tilePosition() {
     return uvec2(w % groupsX, w / groupsX) * gl_WorkGroupSize.xy + gl_LocalInvocationID.xy;
 }
 
+#if defined(RT_SAMPLE_LOOP)
 // The next cell of this invocation's samples, in the host's order, or false when they are
-// done. One dispatch a sample: push's cell, once. RT_SAMPLE_GRID: every cell of the pixel's
-// grid, row by row. RT_SAMPLE_ADAPTIVE: a refined pixel's levels (host/render/supersampling.h's
-// adaptiveLevels): the centre, the rest of the 3 x 3 grid, then, where those nine disagree,
-// the rest of the 9 x 9 grid (every cell but the 3 x 3 cells' centres). `n` and `k` are the
-// grid being walked and the index of its next cell; `s` the samples so far.
+// done. RT_SAMPLE_GRID: every cell of the pixel's grid, row by row. RT_SAMPLE_ADAPTIVE: a
+// refined pixel's levels (host/render/supersampling.h's adaptiveLevels): the centre, the rest of
+// the 3 x 3 grid, then, where those nine disagree, the rest of the 9 x 9 grid (every cell but
+// the 3 x 3 cells' centres). `n` and `k` are the grid being walked and the index of its next
+// cell; `s` the samples so far.
 bool nextCell(SAMPLE_SUM_T s, inout uint n, inout uint k, out uvec2 cell) {
     const bool adaptive = hasFlag(RT_SAMPLE_ADAPTIVE);
-    if (!adaptive && !hasFlag(RT_SAMPLE_GRID)) {
-        cell = uvec2(push.sampleX, push.sampleY);
-        return k++ == 0u;
-    }
     while (spend()) {
         if (k == n * n) {
             if (!adaptive || n == 9u || (n == 3u && samplesAgree(s))) return false;
@@ -121,6 +119,24 @@ bool nextCell(SAMPLE_SUM_T s, inout uint n, inout uint k, out uvec2 cell) {
     }
     return false;
 }
+
+// RT_SAMPLE_LOOP: all of the item's samples (RT_SAMPLE_GRID or RT_SAMPLE_ADAPTIVE) in this one
+// invocation, summed as one dispatch a sample sums them; for devices without a loop limit.
+uint traceSamples(uvec2 pixel, out uint samples) {
+    SAMPLE_SUM_T s;
+    s.samples = 0u;
+    uint n = hasFlag(RT_SAMPLE_ADAPTIVE) ? 1u : push.gridSize, k = 0u;
+    uvec2 cell;
+    while (nextCell(s, n, k, cell)) {
+        uint flags;
+        const VEC3 colour = traceSample(samplePosition(pixel, cell.x, cell.y, n), flags);
+        addTo(s, colour, flags, s.samples == 0u);
+    }
+    if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;
+    samples = s.samples;
+    return averagePixel(s);
+}
+#endif
 
 void main() {
     const uvec2 id = tilePosition();
@@ -139,24 +155,15 @@ void main() {
     }
     if (hasFlag(RT_SAMPLE_UNSETTLED) && samplesAgree(sums[item])) return;
     loopBudget = push.loopBudget;
-    // Every sample this invocation traces goes through this one loop, so that the method's
-    // code is inlined once: each copy of it costs lavapipe compile time.
-    const bool several = hasFlag(RT_SAMPLE_GRID) || hasFlag(RT_SAMPLE_ADAPTIVE);
-    SAMPLE_SUM_T s;
-    s.samples = 0u;
-    VEC3 colour;
-    uint flags, n = hasFlag(RT_SAMPLE_ADAPTIVE) ? 1u : push.gridSize, k = 0u;
-    uvec2 cell;
-    while (nextCell(s, n, k, cell)) {
-        colour = traceSample(samplePosition(pixel, cell.x, cell.y, n), flags);
-        addTo(s, colour, flags, s.samples == 0u);
-    }
-    if (several) {
-        if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;
-        pixels[item] = averagePixel(s);
-        countSamples(s.samples);
-        return;
-    }
+    // A build of its own, not a flag: each kernel holds the method's code once (every inlined
+    // copy costs lavapipe compile time), and the one-sample kernel has no sample loop.
+#if defined(RT_SAMPLE_LOOP)
+    uint samples;
+    pixels[item] = traceSamples(pixel, samples);
+    countSamples(samples);
+#else
+    uint flags;
+    const VEC3 colour = traceSample(samplePosition(pixel, push.sampleX, push.sampleY, push.gridSize), flags);
     countSamples(1u);
     if (hasFlag(RT_SAMPLE_FIRST) && hasFlag(RT_SAMPLE_LAST)) {
         pixels[item] = packPixel(colour, flags);  // one sample: no sum to keep
@@ -164,4 +171,5 @@ void main() {
     }
     addSample(item, colour, flags);
     if (hasFlag(RT_SAMPLE_LAST)) pixels[item] = averagePixel(sums[item]);
+#endif
 }

@@ -35,7 +35,7 @@ struct VariantRow<Variant::seed> {
     static constexpr Variant variant = Variant::seed;
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
-    static std::span<const std::uint32_t> kernel();
+    static std::span<const std::uint32_t> kernel(bool sampleLoop);
     static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
                                   const SampleLevels& levels, float threshold);
 };
@@ -46,7 +46,7 @@ struct VariantRow<Variant::robust> {
     static constexpr Variant variant = Variant::robust;
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
-    static std::span<const std::uint32_t> kernel();
+    static std::span<const std::uint32_t> kernel(bool sampleLoop);
     static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
                                   const SampleLevels& levels, float threshold);
 };
@@ -57,7 +57,7 @@ struct VariantRow<Variant::float64> {
     static constexpr Variant variant = Variant::float64;
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
-    static std::span<const std::uint32_t> kernel();
+    static std::span<const std::uint32_t> kernel(bool sampleLoop);
     static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
                                   const SampleLevels& levels, float threshold);
 };

@@ -53,13 +53,13 @@ GpuDevice::GpuDevice(std::shared_ptr<Context> shared, int maxTilePixels_,
       batch(context, std::size_t(maxTilePixels)),
       pipelineCache(context) {}
 
-const TracePipeline& GpuDevice::pipelineFor(Variant variant, std::span<const std::uint32_t> kernel,
-                                            SceneCounts counts, RenderReport& report) {
-    const auto key = std::pair{variant, counts};
+const TracePipeline& GpuDevice::pipelineFor(Kernel which, std::span<const std::uint32_t> kernel,
+                                            KernelConstants constants, RenderReport& report) {
+    const auto key = std::pair{which, constants};
     auto found = pipelines_.find(key);
     if (found == pipelines_.end()) {
         const Timer timer;
-        found = pipelines_.try_emplace(key, context, pipelineCache.handle(), kernel, counts).first;
+        found = pipelines_.try_emplace(key, context, pipelineCache.handle(), kernel, constants).first;
         report.pipelineMs += timer.milliseconds();
     }
     return found->second;

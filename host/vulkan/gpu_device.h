@@ -34,10 +34,12 @@ public:
     PipelineCache pipelineCache;
 
     // The pipeline of a variant's kernel for a scene's counts, compiled on first use (its time
-    // goes to report.pipelineMs).
+    // goes to report.pipelineMs). sampleLoop: the kernel that traces all of an item's samples
+    // in one invocation (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE), not one.
     template <class Row>
-    const TracePipeline& pipelineFor(SceneCounts counts, RenderReport& report) {
-        return pipelineFor(Row::variant, Row::kernel(), counts, report);
+    const TracePipeline& pipelineFor(KernelConstants constants, bool sampleLoop,
+                                     RenderReport& report) {
+        return pipelineFor({Row::variant, sampleLoop}, Row::kernel(sampleLoop), constants, report);
     }
 
     // A variant's buffers of `prepared` on the device: uploaded once for each prepared scene.
@@ -55,10 +57,11 @@ public:
     bool firstRender = true;  // the pipeline cache's note goes to the first render's report
 
 private:
-    const TracePipeline& pipelineFor(Variant variant, std::span<const std::uint32_t> kernel,
-                                     SceneCounts counts, RenderReport& report);
+    using Kernel = std::pair<Variant, bool>;  // a variant's kernel: with its sample loop or not
+    const TracePipeline& pipelineFor(Kernel which, std::span<const std::uint32_t> kernel,
+                                     KernelConstants constants, RenderReport& report);
 
-    std::map<std::pair<Variant, SceneCounts>, TracePipeline> pipelines_;
+    std::map<std::pair<Kernel, KernelConstants>, TracePipeline> pipelines_;
     std::uint64_t texelsOf_ = 0;  // the PreparedScene::id the texel buffers hold
     std::array<std::optional<SceneTexels>, variantCount> texels_;
 };

@@ -28,7 +28,7 @@ constexpr int maxSumItems = 1 << 20;
 constexpr std::string_view noTimestamps = "the device has no timestamps: trace time is wall-clock";
 
 template <class Real>
-SceneCounts countsOf(const SceneBuffersOf<Real>& buffers) {
+KernelConstants constantsOf(const SceneBuffersOf<Real>& buffers) {
     return {std::uint32_t(buffers.spheres.size()), std::uint32_t(buffers.lights.size()),
             std::uint32_t(buffers.nodes.size())};
 }
@@ -195,13 +195,13 @@ private:
     void renderTiles(const SampleLevels& levels, Leftovers& left) {
         const auto& buffers = job_.prepared.buffers<Row::variant>();
         checkFits(buffers);
-        const TracePipeline& pipeline = device_.pipelineFor<Row>(countsOf(buffers), report_);
         const std::vector<SampleCell>& cells = levels.front();
         const Image& image = job_.image;
         // Where loops run to their end, one dispatch traces every sample of a pixel in order;
         // its tiles are smaller by the samples, so that a dispatch does no more work than one of
         // a sample each (a display driver's watchdog). Elsewhere one dispatch a sample.
         const bool grid = cells.size() > 1 && device_.samplesInOneInvocation;
+        const TracePipeline& pipeline = device_.pipelineFor<Row>(constantsOf(buffers), grid, report_);
         const bool sums = cells.size() > 1 && !grid;
         const int items = grid ? std::max(1, maxItems(false) / int(cells.size())) : maxItems(sums);
         const int tileWidth = std::min({image.width, maxTileWidth, items});
@@ -248,10 +248,11 @@ private:
         if (list.empty()) return;
         const auto& buffers = job_.prepared.buffers<Row::variant>();
         checkFits(buffers);
-        const TracePipeline& pipeline = device_.pipelineFor<Row>(countsOf(buffers), report_);
         // Where loops run to their end, one dispatch traces every listed pixel's samples in
         // order, in chunks smaller by the samples (as renderTiles' grid).
         const std::uint32_t inOne = samplesInOneInvocation(levels);
+        const TracePipeline& pipeline =
+            device_.pipelineFor<Row>(constantsOf(buffers), inOne != 0, report_);
         const bool sums = !inOne && samplesIn(levels) > 1;
         const std::size_t items =
             inOne ? std::max<std::size_t>(1, std::size_t(maxItems(false)) / samplesIn(levels))

@@ -57,18 +57,18 @@ vk::raii::ShaderModule createShader(const Context& context, std::span<const std:
 
 vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::PipelineCache& cache,
                                   const vk::raii::PipelineLayout& layout,
-                                  const vk::raii::ShaderModule& shader, SceneCounts counts) {
+                                  const vk::raii::ShaderModule& shader, KernelConstants constants) {
     const std::array entries{
         vk::SpecializationMapEntry{.constantID = RT_SPEC_SPHERE_COUNT,
-                                   .offset = offsetof(SceneCounts, spheres), .size = 4},
+                                   .offset = offsetof(KernelConstants, spheres), .size = 4},
         vk::SpecializationMapEntry{.constantID = RT_SPEC_LIGHT_COUNT,
-                                   .offset = offsetof(SceneCounts, lights), .size = 4},
+                                   .offset = offsetof(KernelConstants, lights), .size = 4},
         vk::SpecializationMapEntry{.constantID = RT_SPEC_NODE_COUNT,
-                                   .offset = offsetof(SceneCounts, nodes), .size = 4}};
+                                   .offset = offsetof(KernelConstants, nodes), .size = 4}};
     const vk::SpecializationInfo specialisation{.mapEntryCount = std::uint32_t(entries.size()),
                                                 .pMapEntries = entries.data(),
-                                                .dataSize = sizeof counts,
-                                                .pData = &counts};
+                                                .dataSize = sizeof constants,
+                                                .pData = &constants};
     return vk::raii::Pipeline(context.device, cache,
                               vk::ComputePipelineCreateInfo{
                                   .stage = {.stage = vk::ShaderStageFlagBits::eCompute,
@@ -82,11 +82,11 @@ vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::Pipeli
 }  // namespace
 
 TracePipeline::TracePipeline(const Context& context, const vk::raii::PipelineCache& cache,
-                             std::span<const std::uint32_t> spirv, SceneCounts counts) try
+                             std::span<const std::uint32_t> spirv, KernelConstants constants) try
     : setLayout(createSetLayout(context)),
       layout(createLayout(context, setLayout)),
       shader(createShader(context, spirv)),
-      pipeline(createPipeline(context, cache, layout, shader, counts)) {
+      pipeline(createPipeline(context, cache, layout, shader, constants)) {
 } catch (const vk::SystemError& error) {
     throwDeviceError("compiling the trace kernel", error);
 }

@@ -10,15 +10,15 @@
 
 namespace rt::vulkan {
 
-// The values of shaders/layout.h's RT_SPEC_... constants.
-struct SceneCounts {
+// The values of shaders/layout.h's RT_SPEC_... constants: the scene's counts.
+struct KernelConstants {
     std::uint32_t spheres = 0, lights = 0, nodes = 0;
-    friend auto operator<=>(const SceneCounts&, const SceneCounts&) = default;
+    friend auto operator<=>(const KernelConstants&, const KernelConstants&) = default;
 };
 
 struct TracePipeline {
     TracePipeline(const Context& context, const vk::raii::PipelineCache& cache,
-                  std::span<const std::uint32_t> spirv, SceneCounts counts);
+                  std::span<const std::uint32_t> spirv, KernelConstants constants);
 
     vk::raii::DescriptorSetLayout setLayout;
     vk::raii::PipelineLayout layout;
