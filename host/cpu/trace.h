@@ -3,7 +3,8 @@
 // is built once per method, and its traceSample() is that method; here samplePixel() takes the
 // method's traceSample as an argument (host/cpu/trace_pixel.cpp gives one per variant). The
 // host's loop of dispatches, sample after sample in the order of host/render/supersampling.h,
-// is samplePixel()'s loop, so every sum rounds as the kernel's does.
+// and the kernel's own sample loop where it has one (traceSamples and nextCell), are
+// samplePixel()'s loop, so every sum rounds as the kernel's does.
 #pragma once
 
 #include "cpu/sampling.h"
