@@ -202,9 +202,9 @@ TARGETS = [
     ("12.4", "gpu: 16 spp ≤ 16 × one sample; adaptive ≤ 1.5 × its rays", target_samples_cost),
     ("12.5", "both backends faster than the tutorial; cpu on 1 thread ≤ 1.2 × the tutorial", target_beats_tutorial),
     ("12.6", "default scene, whole process, warm, gpu ≤ 60 ms",
-     lambda rows: ("not measured by raytrace-bench: `scripts/measure-startup`", "see there")),
+     lambda rows: ("not measured by raytrace-bench: `scripts/measure-startup` (docs/performance.md, section 5)", "see there")),
     ("12.7", "real GPU: 3840 × 2160, 512 spheres < 16 ms",
-     lambda rows: ("no GPU here", "—")),
+     lambda rows: ("no GPU here; expected 8 to 20 ms for seed (docs/performance.md, section 9)", "—")),
     ("13 time", "auto ≤ 1.3 × seed on every scene, both backends; 4096 ≤ 2 × 512 for auto and robust", target_auto_time),
     ("13 doubt", "retraced ≤ 10 × robust's bad pixels (stress), ≤ 1 % (dense); auto 0 pixels > 1 step off", target_auto_doubt),
 ]
