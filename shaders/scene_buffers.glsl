@@ -15,12 +15,12 @@ layout(std430, binding = RT_BINDING_PIXEL_LIST) readonly buffer PixelList { uint
 layout(std430, binding = RT_BINDING_COUNTERS) buffer Counters { GpuCounters counters; };
 layout(std430, binding = RT_BINDING_SUMS) buffer Sums { SAMPLE_SUM_T sums[]; };
 layout(push_constant) uniform Push { PushConstants push; };
-layout(binding = RT_BINDING_NODES) uniform samplerBuffer nodeTexels;
+layout(binding = RT_BINDING_NODES) uniform textureBuffer nodeTexels;
 
 #ifdef RT_FLOAT64
-layout(binding = RT_BINDING_SPHERES) uniform usamplerBuffer sphereTexels;
-layout(binding = RT_BINDING_MATERIALS) uniform usamplerBuffer materialTexels;
-layout(binding = RT_BINDING_LIGHTS) uniform usamplerBuffer lightTexels;
+layout(binding = RT_BINDING_SPHERES) uniform utextureBuffer sphereTexels;
+layout(binding = RT_BINDING_MATERIALS) uniform utextureBuffer materialTexels;
+layout(binding = RT_BINDING_LIGHTS) uniform utextureBuffer lightTexels;
 
 // A double is two 32-bit halves, low first, as the host wrote it.
 dvec2 doublesOf(uvec4 t) { return dvec2(packDouble2x32(t.xy), packDouble2x32(t.zw)); }
@@ -46,9 +46,9 @@ GpuLightF64 lightAt(uint i) {
     return GpuLightF64(dvec3(xy, z.x), 0.0lf, dvec3(rg, b.x), 0.0lf);
 }
 #else
-layout(binding = RT_BINDING_SPHERES) uniform samplerBuffer sphereTexels;
-layout(binding = RT_BINDING_MATERIALS) uniform samplerBuffer materialTexels;
-layout(binding = RT_BINDING_LIGHTS) uniform samplerBuffer lightTexels;
+layout(binding = RT_BINDING_SPHERES) uniform textureBuffer sphereTexels;
+layout(binding = RT_BINDING_MATERIALS) uniform textureBuffer materialTexels;
+layout(binding = RT_BINDING_LIGHTS) uniform textureBuffer lightTexels;
 
 GpuSphere sphereAt(uint i) {
     const vec4 geometry = texelFetch(sphereTexels, int(2u * i));

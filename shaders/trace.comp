@@ -8,6 +8,7 @@
 // host/cpu/trace.h, function for function.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_EXT_samplerless_texture_functions : require  // texelFetch on a textureBuffer
 
 #include "layout.h"
 #include "real.glsl"
