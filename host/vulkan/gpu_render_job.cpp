@@ -10,7 +10,6 @@
 #include "vulkan/fallback_policy.h"
 #include "vulkan/workgroup_order.h"
 
-
 #include <algorithm>
 #include <thread>
 
@@ -38,8 +37,6 @@ Rgb8 rgbOf(std::uint32_t pixel) {
 }
 
 std::uint8_t flagsOf(std::uint32_t pixel) { return std::uint8_t(pixel >> 24); }
-
-
 
 std::size_t samplesIn(const SampleLevels& levels) {
     std::size_t samples = 0;
@@ -162,6 +159,29 @@ private:
         return sums ? std::min(device_.maxTilePixels, maxSumItems) : device_.maxTilePixels;
     }
 
+    // How the dispatches trace an item's samples (`levels`). Where loops run to their end, one
+    // dispatch traces all of them in order (`inOne`: RT_SAMPLE_GRID for a whole grid,
+    // RT_SAMPLE_ADAPTIVE for adaptive sampling's levels), on items fewer by the samples, so that
+    // a dispatch does no more work than one of a sample each (a display driver's watchdog).
+    // Elsewhere one dispatch a sample, with running sums where there are several.
+    struct SampleDispatch {
+        std::uint32_t inOne = 0;
+        bool sums = false;
+        int items = 0;  // at most, in one dispatch
+    };
+    SampleDispatch sampleDispatch(const SampleLevels& levels) const {
+        const std::size_t samples = samplesIn(levels);
+        std::uint32_t inOne = 0;
+        if (device_.samplesInOneInvocation && samples > 1) {
+            if (levels == adaptiveLevels())
+                inOne = RT_SAMPLE_ADAPTIVE;
+            else if (levels.size() == 1 && levels.front() == gridSamples(int(levels.front().front().n)))
+                inOne = RT_SAMPLE_GRID;
+        }
+        if (inOne) return {inOne, false, std::max(1, maxItems(false) / int(samples))};
+        return {0, samples > 1, maxItems(samples > 1)};
+    }
+
     // Sorts one traced pixel: into the image and its flags, or into the leftovers.
     // `tracedAgain`: the plan's second variant, whose pixels are uncertain by definition.
     void take(std::uint32_t pixel, glm::uvec2 at, Leftovers& left, bool tracedAgain) {
@@ -197,22 +217,18 @@ private:
         checkFits(buffers);
         const std::vector<SampleCell>& cells = levels.front();
         const Image& image = job_.image;
-        // Where loops run to their end, one dispatch traces every sample of a pixel in order;
-        // its tiles are smaller by the samples, so that a dispatch does no more work than one of
-        // a sample each (a display driver's watchdog). Elsewhere one dispatch a sample.
-        const bool grid = cells.size() > 1 && device_.samplesInOneInvocation;
+        const SampleDispatch how = sampleDispatch(levels);
+        const bool grid = how.inOne != 0;
         const TracePipeline& pipeline = device_.pipelineFor<Row>(constantsOf(buffers), grid, report_);
-        const bool sums = cells.size() > 1 && !grid;
-        const int items = grid ? std::max(1, maxItems(false) / int(cells.size())) : maxItems(sums);
-        const int tileWidth = std::min({image.width, maxTileWidth, items});
-        const int tileHeight = std::max(1, std::min(image.height, items / tileWidth));
+        const int tileWidth = std::min({image.width, maxTileWidth, how.items});
+        const int tileHeight = std::max(1, std::min(image.height, how.items / tileWidth));
         DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
-                                std::size_t(tileWidth) * std::size_t(tileHeight), sums, false);
+                                std::size_t(tileWidth) * std::size_t(tileHeight), how.sums, false);
         for (Tile tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
             tile.y += job_.rows.first;  // the kernel draws pixels of the whole image
             if (grid)
                 device_.batch.add(pipeline, deviceScene,
-                                  pushConstants<Row>(tile, {0, 0, cells.front().n}, RT_SAMPLE_GRID), report_);
+                                  pushConstants<Row>(tile, {0, 0, cells.front().n}, how.inOne), report_);
             for (std::size_t k = 0; k < cells.size() && !grid; ++k) {
                 const std::uint32_t sampleFlags = (k == 0 ? RT_SAMPLE_FIRST : 0u) |
                                                   (k + 1 == cells.size() ? RT_SAMPLE_LAST : 0u);
@@ -229,17 +245,6 @@ private:
         }
     }
 
-    // The flag that traces all of a listed pixel's samples in one invocation where the device
-    // may (RT_SAMPLE_GRID for a whole grid, RT_SAMPLE_ADAPTIVE for adaptive sampling's levels),
-    // or 0: one dispatch a sample.
-    std::uint32_t samplesInOneInvocation(const SampleLevels& levels) const {
-        if (!device_.samplesInOneInvocation || samplesIn(levels) < 2) return 0;
-        if (levels == adaptiveLevels()) return RT_SAMPLE_ADAPTIVE;
-        const unsigned n = levels.front().front().n;
-        if (levels.size() == 1 && levels.front() == gridSamples(int(n))) return RT_SAMPLE_GRID;
-        return 0;
-    }
-
     // Traces the listed pixels again, level by level as host/render/supersampling.h orders
     // their samples, in chunks of at most a tile's items. `tracedAgain`: the plan's second pass.
     template <class Row>
@@ -248,33 +253,27 @@ private:
         if (list.empty()) return;
         const auto& buffers = job_.prepared.buffers<Row::variant>();
         checkFits(buffers);
-        // Where loops run to their end, one dispatch traces every listed pixel's samples in
-        // order, in chunks smaller by the samples (as renderTiles' grid).
-        const std::uint32_t inOne = samplesInOneInvocation(levels);
+        const SampleDispatch how = sampleDispatch(levels);
         const TracePipeline& pipeline =
-            device_.pipelineFor<Row>(constantsOf(buffers), inOne != 0, report_);
-        const bool sums = !inOne && samplesIn(levels) > 1;
-        const std::size_t items =
-            inOne ? std::max<std::size_t>(1, std::size_t(maxItems(false)) / samplesIn(levels))
-                  : std::size_t(maxItems(sums));
-        const std::size_t chunk = std::min(list.size(), items);
+            device_.pipelineFor<Row>(constantsOf(buffers), how.inOne != 0, report_);
+        const std::size_t chunk = std::min(list.size(), std::size_t(how.items));
         const int width = int(std::min<std::size_t>(chunk, maxTileWidth));
         const int height = int((chunk + std::size_t(width) - 1) / std::size_t(width));
         const Tile rows{0, 0, width, height};
         DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
-                                std::size_t(width) * std::size_t(height), sums, true);
+                                std::size_t(width) * std::size_t(height), how.sums, true);
         std::vector<std::uint32_t> entries(std::size_t(width) * std::size_t(height));
         for (std::size_t start = 0; start < list.size(); start += entries.size()) {
             const std::size_t count = std::min(entries.size(), list.size() - start);
             std::fill(std::copy_n(list.begin() + std::ptrdiff_t(start), count, entries.begin()),
                       entries.end(), RT_NO_PIXEL);
             deviceScene.pixelList.upload(std::span<const std::uint32_t>(entries));
-            if (inOne)
+            if (how.inOne)
                 device_.batch.add(pipeline, deviceScene,
                                   pushConstants<Row>(rows, {0, 0, levels.back().front().n},
-                                                     RT_SAMPLE_LIST | inOne),
+                                                     RT_SAMPLE_LIST | how.inOne),
                                   report_);
-            for (std::size_t level = 0; level < levels.size() && !inOne; ++level)
+            for (std::size_t level = 0; level < levels.size() && !how.inOne; ++level)
                 for (std::size_t k = 0; k < levels[level].size(); ++k) {
                     // One level: its last sample writes the pixel. Several: the last only where
                     // the samples so far disagree, then a pass writes every pixel's average.
@@ -287,7 +286,7 @@ private:
                     device_.batch.add(pipeline, deviceScene,
                                       pushConstants<Row>(rows, levels[level][k], sampleFlags), report_);
                 }
-            if (levels.size() > 1 && !inOne)
+            if (levels.size() > 1 && !how.inOne)
                 device_.batch.add(pipeline, deviceScene,
                                   pushConstants<Row>(rows, {}, RT_SAMPLE_LIST | RT_SAMPLE_RESOLVE), report_);
             device_.batch.submit(report_);
