@@ -20,7 +20,7 @@ auto Reference<Real>::sizeR(Vec3 v) -> Real {
 
 template <class Real>
 bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots,
-                                         Real sceneExtent) {
+                                  Real sceneExtent) {
     const Real u = roundoff;
     const Vec3 f = ray.origin - s.center;
     const Real b = dotR(f, ray.dir);
@@ -67,8 +67,8 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
 
 template <class Real>
 void Reference<Real>::considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
-                                         int leaving, bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
-                                         Real& nearestOther, bool& doubt) {
+                                  int leaving, bool leavingInside, HitR& hit,
+                                  std::uint32_t& hitOrder, Real& nearestOther, bool& doubt) {
     if (i == leaving && !leavingInside) return;
     RootsR roots;
     if (!sphereRoots(ray, s, roots, Real(scene.sceneExtent))) return;

@@ -75,7 +75,9 @@ struct Reference {
                             Real nError, int sphere, const Material& m, Real coef,
                             Real& colourError, bool& uncertain);
     static bool settled(Vec3 colour, Vec3 remaining);
-    [[gnu::flatten]] static Vec3 traceReference(const Buffers& scene, glm::vec2 position, unsigned& flags);
+    // Flattened: every call below inlines into the bounce loop, as traceSeed's do.
+    [[gnu::flatten]] static Vec3 traceReference(const Buffers& scene, glm::vec2 position,
+                                                unsigned& flags);
 };
 
 extern template struct Reference<float>;

@@ -28,8 +28,11 @@ cpu::PixelResult referencePixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 
 
 }  // namespace
 
-[[gnu::flatten]] cpu::PixelResult VariantRow<Variant::seed>::pixel(const SceneBuffers& buffers, glm::uvec2 pixel,
-                                                  const SampleLevels& levels, float threshold) {
+// Flattened: traceSample's call and the sample's packing inline, as the tutorial's loop is.
+[[gnu::flatten]] cpu::PixelResult VariantRow<Variant::seed>::pixel(const SceneBuffers& buffers,
+                                                                   glm::uvec2 pixel,
+                                                                   const SampleLevels& levels,
+                                                                   float threshold) {
     const auto traceSample = [&](glm::vec2 position, unsigned& flags) {
         flags = 0;
         return cpu::traceSeed(buffers, position);

@@ -41,12 +41,14 @@ std::vector<std::string> countNotes(Method method, const PixelTally& t) {
     std::vector<std::string> notes;
     const MethodInfo& info = methodInfo(method);
     // Double is the reference: its own bounds reaching a step send nothing anywhere finer.
-    if (!info.plan.whereUncertain && t.uncertain && arithmeticOf(info.plan.trace) == "float")
-        notes.push_back(std::string(info.name) + ": float may be off by more than a step at " +
-                        share(t.uncertain, t.pixels) + "; --method auto traces them in double");
-    if (!info.plan.whereUncertain && t.uncertain && arithmeticOf(info.plan.trace) == "double")
-        notes.push_back(std::string(info.name) + ": its own error bounds reach a step at " +
-                        share(t.uncertain, t.pixels) + " (nothing finer traces them)");
+    if (!info.plan.whereUncertain && t.uncertain)
+        notes.push_back(std::string(info.name) +
+                        (arithmeticOf(info.plan.trace) == "double"
+                             ? ": its own error bounds reach a step at " +
+                                   share(t.uncertain, t.pixels) + " (nothing finer traces them)"
+                             : ": float may be off by more than a step at " +
+                                   share(t.uncertain, t.pixels) +
+                                   "; --method auto traces them in double"));
     if (info.plan.whereUncertain)
         notes.push_back(std::string(info.name) + ": " + arithmeticOf(info.plan.trace) +
                         " for " + share(t.pixels - t.traced64, t.pixels) + ", " +
