@@ -30,6 +30,14 @@ using uint = std::uint32_t;
 #define RT_WORKGROUP_SIZE_X 8
 #define RT_WORKGROUP_SIZE_Y 8
 
+// Where in its 8 x 8 tile invocation `index` (gl_LocalInvocationIndex) draws: in Z order, so a
+// subgroup (consecutive indexes: 8 lanes on lavapipe's AVX2, 16 with AVX-512, 32 or 64 on GPUs)
+// holds a 4 x 2, 4 x 4, 8 x 4 or 8 x 8 block of neighbours rather than a strip of one row.
+RT_SHARED uvec2 tileCell(uint index) {
+    return uvec2((index & 1u) | ((index >> 1) & 2u) | ((index >> 2) & 4u),
+                 ((index >> 1) & 1u) | ((index >> 2) & 2u) | ((index >> 3) & 4u));
+}
+
 // The scene reaches the kernel through uniform texel buffers, whose texels hold the structs
 // below byte for byte (RGBA32F for float data, RGBA32UI for double): lavapipe reads a texel
 // buffer about 8 times faster than a storage buffer in a loop (docs/performance.md).

@@ -91,12 +91,13 @@ uint averagePixel(SAMPLE_SUM_T s) {
 }
 
 // The tile position this invocation draws: its workgroup moved to workgroup
-// w * push.workgroupStride mod n (a permutation: the host picks a stride coprime with n).
+// w * push.workgroupStride mod n (a permutation: the host picks a stride coprime with n), and
+// within it the cell layout.h's tileCell gives, so that a subgroup's lanes trace neighbours.
 uvec2 tilePosition() {
     const uint groupsX = gl_NumWorkGroups.x;
     const uint groups = groupsX * gl_NumWorkGroups.y;
     const uint w = (gl_WorkGroupID.y * groupsX + gl_WorkGroupID.x) * push.workgroupStride % groups;
-    return uvec2(w % groupsX, w / groupsX) * gl_WorkGroupSize.xy + gl_LocalInvocationID.xy;
+    return uvec2(w % groupsX, w / groupsX) * gl_WorkGroupSize.xy + tileCell(gl_LocalInvocationIndex);
 }
 
 #if defined(RT_SAMPLE_LOOP)

@@ -36,7 +36,8 @@ add_executable(raytrace_tests
   standard_output_test.cpp
   tga_test.cpp
   validation_test.cpp
-  version_test.cpp)
+  version_test.cpp
+  workgroup_order_test.cpp)
 target_link_libraries(raytrace_tests PRIVATE raytracer raytrace_bench_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(raytrace_tests PRIVATE
   RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
