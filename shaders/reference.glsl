@@ -182,7 +182,7 @@ void closestHit(RayR ray, int leaving, bool leavingInside, bool uncertain, out H
     REAL leastReach = REAL_MAX;
     const BoxGrowth growth = rayGrowth(ray, uncertain);
     const float margin = widestMargin(growth);
-    const vec3 origin = vec3(ray.origin), inverseDir = safeInverse(vec3(ray.dir));
+    const vec3 origin = vec3(ray.origin), inverseDir = walkInverse(vec3(ray.dir));
     float far = RT_FLOAT_MAX;
     uint node = 0u, first, count;
     while (spend() && nextLeaf(node, origin, inverseDir, -margin, far, growth, first, count)) {
@@ -207,7 +207,7 @@ bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leavin
     bool blocked = false;
     const BoxGrowth growth = rayGrowth(shadowRay, uncertain);
     const float margin = widestMargin(growth);
-    const vec3 origin = vec3(shadowRay.origin), inverseDir = safeInverse(vec3(shadowRay.dir));
+    const vec3 origin = vec3(shadowRay.origin), inverseDir = walkInverse(vec3(shadowRay.dir));
     uint node = 0u, first, count;
     while (spend() && nextLeaf(node, origin, inverseDir, -margin, float(lightDistance) + margin,
                                growth, first, count)) {

@@ -46,7 +46,7 @@ bool hitSphere(Ray r, GpuSphere s, inout float t) {
 void closestSphere(Ray r, inout float t, out int closest) {
     closest = -1;
     uint closestOrder = 0u;
-    const vec3 inverseDir = safeInverse(r.dir);
+    const vec3 inverseDir = walkInverse(r.dir);
     uint node = 0u, first, count;
     while (spend() && nextLeaf(node, r.start, inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count)) {
         for (uint k = first; spend() && k < first + count; ++k) {
@@ -63,7 +63,7 @@ void closestSphere(Ray r, inout float t, out int closest) {
 }
 
 bool inShadow(Ray lightRay, float t) {
-    const vec3 inverseDir = safeInverse(lightRay.dir);
+    const vec3 inverseDir = walkInverse(lightRay.dir);
     uint node = 0u, first, count;
     while (spend() && nextLeaf(node, lightRay.start, inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count))
         for (uint k = first; spend() && k < first + count; ++k)

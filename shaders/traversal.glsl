@@ -12,6 +12,11 @@ vec3 safeInverse(vec3 d) {
     return vec3(1.0) / mix(min(d, -tiny), max(d, tiny), greaterThanEqual(d, vec3(0.0)));
 }
 
+// What nextLeaf's box tests take of a ray's direction: 1 / d. Without a tree nextLeaf tests no
+// box, and the CPU twin skips the divisions there; here they cost lavapipe less than the branch
+// (the default scene, seed: 3 to 15 % slower on 22.3.6 with it).
+vec3 walkInverse(vec3 d) { return safeInverse(d); }
+
 // Where a ray (origin, 1 / direction) enters and leaves a node's box grown by `margin`; it
 // misses when entry > exit. Directions have no zero component (safeInverse above replaces
 // one by a tiny value), so no 0 * infinity appears.

@@ -118,7 +118,7 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, int leav
     Real leastReach = realMax;
     const BoxGrowth growth = rayGrowth(scene, ray, uncertain);
     const float margin = widestMargin(growth);
-    const glm::vec3 origin(ray.origin), inverseDir = safeInverse(glm::vec3(ray.dir));
+    const glm::vec3 origin(ray.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(ray.dir));
     float far = RT_FLOAT_MAX;
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
@@ -141,7 +141,7 @@ bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real
     bool blocked = false;
     const BoxGrowth growth = rayGrowth(scene, shadowRay, uncertain);
     const float margin = widestMargin(growth);
-    const glm::vec3 origin(shadowRay.origin), inverseDir = safeInverse(glm::vec3(shadowRay.dir));
+    const glm::vec3 origin(shadowRay.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(shadowRay.dir));
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
                     -margin, float(lightDistance) + margin, growth, first, count)) {

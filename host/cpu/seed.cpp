@@ -33,7 +33,7 @@ bool hitSphere(const Ray& r, const gpu::GpuSphere& s, float& t) {
 void closestSphere(const SceneBuffers& scene, const Ray& r, float& t, int& closest) {
     closest = -1;
     std::uint32_t closestOrder = 0;
-    const glm::vec3 inverseDir = safeInverse(r.dir);
+    const glm::vec3 inverseDir = walkInverse(scene.nodes, r.dir);
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, r.start, inverseDir,
                     RT_SEED_EPSILON, t, noGrowth(), first, count)) {
@@ -51,7 +51,7 @@ void closestSphere(const SceneBuffers& scene, const Ray& r, float& t, int& close
 }
 
 bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t) {
-    const glm::vec3 inverseDir = safeInverse(lightRay.dir);
+    const glm::vec3 inverseDir = walkInverse(scene.nodes, lightRay.dir);
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, lightRay.start,
                     inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count))

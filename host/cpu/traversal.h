@@ -19,6 +19,12 @@ inline glm::vec3 safeInverse(glm::vec3 d) {
     return {component(d.x), component(d.y), component(d.z)};
 }
 
+// What nextLeaf's box tests take of a ray's direction: 1 / d, worked out only where there is a
+// tree to walk (without one nextLeaf tests no box).
+inline glm::vec3 walkInverse(std::span<const gpu::GpuNode> nodes, glm::vec3 d) {
+    return nodes.empty() ? glm::vec3(0.0f) : safeInverse(d);
+}
+
 inline glm::vec2 boxSpan(const gpu::GpuNode& node, glm::vec3 origin, glm::vec3 inverseDir,
                          float margin) {
     const glm::vec3 a = (node.lo - glm::vec3(margin) - origin) * inverseDir;
