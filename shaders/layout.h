@@ -68,6 +68,8 @@ RT_SHARED uvec2 tileCell(uint index) {
 #define RT_SAMPLE_GRID 32u      // every cell of the gridSize x gridSize grid, in one invocation
 #define RT_SAMPLE_ADAPTIVE 64u  // a listed pixel's adaptive levels (supersampling.h), in one invocation
                                 // (devices without a loop limit): writes the average
+#define RT_TRACE_UNTIL_UNCERTAIN 128u  // the plan traces an uncertain pixel again (method auto):
+                                       // its float colour is not kept, so a trace ends at its doubt
 
 // Flags a kernel may leave in the alpha byte of a pixel (opaque pixels have none).
 #define RT_FLAG_UNCERTAIN 1u  // float may be wrong here by more than a step: trace in double

@@ -281,8 +281,10 @@ bool settled(VEC3 colour, VEC3 remaining) {
 }
 
 // The path from the start plane: light at each hit, then the mirror direction, until the
-// ray escapes, nothing is reflected, or what further bounces can add cannot change a byte.
+// ray escapes, nothing is reflected, or what further bounces can add cannot change a byte; with
+// RT_TRACE_UNTIL_UNCERTAIN, also once the pixel is uncertain (its colour is traced again).
 VEC3 traceReference(vec2 position, out uint flags) {
+    const bool untilUncertain = (push.sampleFlags & RT_TRACE_UNTIL_UNCERTAIN) != 0u;
     const REAL u = REAL_ROUNDOFF;
     precise VEC3 colour = VEC3(REAL(0));
     precise REAL coef = REAL(1);
@@ -300,7 +302,7 @@ VEC3 traceReference(vec2 position, out uint flags) {
         // Another hit would change at most what this path still carries.
         if (doubt && coef * maxChannel(VEC3(push.remainingBound)) * REAL(255) >= REAL(1))
             uncertain = true;
-        if (hit.sphere < 0) break;
+        if (hit.sphere < 0 || (uncertain && untilUncertain)) break;
 
         const SPHERE_T s = sphereAt(uint(hit.sphere));
         precise VEC3 point = ray.origin + hit.t * ray.dir;
@@ -313,7 +315,9 @@ VEC3 traceReference(vec2 position, out uint flags) {
                               uncertain);
 
         coef *= m.reflection;
-        if (coef <= REAL(0) || settled(colour, coef * VEC3(push.remainingBound))) break;
+        if (coef <= REAL(0) || (uncertain && untilUncertain) ||
+            settled(colour, coef * VEC3(push.remainingBound)))
+            break;
         precise REAL reflet = REAL(2) * dotR(ray.dir, n);
         // A mirror turns the direction's error with it, and a normal off by e turns it by 2e.
         precise REAL dirError = ray.dirError + REAL(2) * nError + REAL(6) * u;

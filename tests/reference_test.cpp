@@ -3,6 +3,7 @@
 #include "cpu/reference.h"
 #include "cpu/sampling.h"
 #include "cpu/seed.h"
+#include "scene/parse.h"
 #include "support.h"
 
 #include <glm/geometric.hpp>
@@ -157,12 +158,35 @@ TEST(Reference, FloatKnowsItCannotFollowFourteenCurvedMirrors) {
     // float's last bits are gone long before the 14th hit, and robust says so.
     const SceneBuffers buffers = prepareReference<float>(Staircase::scene());
     unsigned flags = 0;
-    Robust::traceReference(buffers, glm::vec2(Staircase::pixel), flags);
+    Robust::traceReference(buffers, glm::vec2(Staircase::pixel), false, flags);
     EXPECT_TRUE(flags & RT_FLAG_UNCERTAIN);
     // At the image's edge the ray meets sphere 0 once, away from the others, and escapes:
     // nothing there is in doubt.
-    Robust::traceReference(buffers, glm::vec2(63, Staircase::pixel), flags);
+    Robust::traceReference(buffers, glm::vec2(63, Staircase::pixel), false, flags);
     EXPECT_FALSE(flags & RT_FLAG_UNCERTAIN);
+}
+
+TEST(Reference, AutosFirstPassEndsAnUncertainTraceThereAndStillFlagsIt) {
+    // Under method auto an uncertain pixel is traced again in double, so its float trace may
+    // end at its first doubt. In the hall of mirrors (a row through the mirrors' contact, where
+    // paths bounce on after their doubt) every pixel must keep its flags, a certain one its
+    // colour, and some uncertain ones must end early (less light summed).
+    const SceneBuffers buffers = prepareReference<float>(
+        loadScene(test::sourceDirectory() / "scenes/stress/hall-of-mirrors-1.0.txt"));
+    int endedEarly = 0;
+    for (int x = 0; x < buffers.width; ++x) {
+        const glm::vec2 position(x, 120);
+        unsigned whole = 0, cut = 0;
+        const glm::vec3 full = Robust::traceReference(buffers, position, false, whole);
+        const glm::vec3 early = Robust::traceReference(buffers, position, true, cut);
+        ASSERT_EQ(cut & RT_FLAG_UNCERTAIN, whole & RT_FLAG_UNCERTAIN) << "x = " << x;
+        if (!(whole & RT_FLAG_UNCERTAIN)) {
+            ASSERT_EQ(cut, whole) << "x = " << x;
+            ASSERT_EQ(early, full) << "x = " << x;
+        }
+        endedEarly += early != full;
+    }
+    EXPECT_GT(endedEarly, 0);
 }
 
 TEST(Reference, ABounceCapCutsTheSeriesAndSaysSo) {
@@ -170,7 +194,7 @@ TEST(Reference, ABounceCapCutsTheSeriesAndSaysSo) {
     buffers.maxBounces = 5;
     unsigned flags = 0;
     const glm::dvec3 colour =
-        Exact::traceReference(buffers, glm::vec2(Staircase::pixel), flags);
+        Exact::traceReference(buffers, glm::vec2(Staircase::pixel), false, flags);
     EXPECT_TRUE(flags & RT_FLAG_BOUNCE_CAP);
     // Hits 0, 2 and 4 were lit before the cap: 0.19 * (1 + 0.81 + 0.6561).
     EXPECT_NEAR(colour.r, 0.19 * (1 + 0.81 + 0.6561), 1e-6);
@@ -185,7 +209,7 @@ TEST(Reference, TheSeriesStopsOnceNoFurtherBounceCanChangeAByte) {
     scene.lights[0].intensity = {0.29, 0.29, 0.29};
     const SceneBuffers64 buffers = prepareReference<double>(scene);
     unsigned flags = 0;
-    const glm::dvec3 colour = Exact::traceReference(buffers, glm::vec2(Staircase::pixel), flags);
+    const glm::dvec3 colour = Exact::traceReference(buffers, glm::vec2(Staircase::pixel), false, flags);
     const double exact = 0.29 * (1 - std::pow(0.5, 14)) / (1 - 0.25);
     EXPECT_EQ(cpu::toByte(colour.r), 98);
     EXPECT_EQ(cpu::toByte(exact), 98);

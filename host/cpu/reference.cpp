@@ -216,8 +216,8 @@ bool Reference<Real>::settled(Vec3 colour, Vec3 remaining) {
 }
 
 template <class Real>
-auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position, unsigned& flags)
-    -> Vec3 {
+auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position,
+                                     bool untilUncertain, unsigned& flags) -> Vec3 {
     const Real u = roundoff;
     Vec3 colour(Real(0));
     Real coef = Real(1);
@@ -234,7 +234,7 @@ auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position, u
         closestHit(scene, ray, leaving, leavingInside, uncertain, hit, doubt);
         if (doubt && coef * maxChannel(Vec3(scene.remainingBound)) * Real(255) >= Real(1))
             uncertain = true;
-        if (hit.sphere < 0) break;
+        if (hit.sphere < 0 || (uncertain && untilUncertain)) break;
 
         const Sphere& s = scene.spheres[std::size_t(hit.sphere)];
         const Vec3 point = ray.origin + hit.t * ray.dir;
@@ -247,7 +247,9 @@ auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position, u
                               colourError, uncertain);
 
         coef *= m.reflection;
-        if (coef <= Real(0) || settled(colour, coef * Vec3(scene.remainingBound))) break;
+        if (coef <= Real(0) || (uncertain && untilUncertain) ||
+            settled(colour, coef * Vec3(scene.remainingBound)))
+            break;
         const Real reflet = Real(2) * dotR(ray.dir, n);
         const Real dirError = ray.dirError + Real(2) * nError + Real(6) * u;
         ray = RayR{point, normalizeR(ray.dir - reflet * n), pointError, dirError};

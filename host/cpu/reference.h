@@ -76,8 +76,9 @@ struct Reference {
                             Real& colourError, bool& uncertain);
     static bool settled(Vec3 colour, Vec3 remaining);
     // Flattened: every call below inlines into the bounce loop, as traceSeed's do.
+    // untilUncertain: the shader's RT_TRACE_UNTIL_UNCERTAIN.
     [[gnu::flatten]] static Vec3 traceReference(const Buffers& scene, glm::vec2 position,
-                                                unsigned& flags);
+                                                bool untilUncertain, unsigned& flags);
 };
 
 extern template struct Reference<float>;

@@ -19,11 +19,11 @@ cpu::PixelResult resultOf(const cpu::SampleSum<Real>& s) {
 
 template <class Real>
 cpu::PixelResult referencePixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
-                                const SampleLevels& levels, float threshold) {
+                                const SampleLevels& levels, const PixelPass& pass) {
     const auto traceSample = [&](glm::vec2 position, unsigned& flags) {
-        return cpu::Reference<Real>::traceReference(buffers, position, flags);
+        return cpu::Reference<Real>::traceReference(buffers, position, pass.untilUncertain, flags);
     };
-    return resultOf(cpu::samplePixel<Real>(traceSample, pixel, levels, threshold));
+    return resultOf(cpu::samplePixel<Real>(traceSample, pixel, levels, pass.threshold));
 }
 
 }  // namespace
@@ -32,22 +32,22 @@ cpu::PixelResult referencePixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 
 [[gnu::flatten]] cpu::PixelResult VariantRow<Variant::seed>::pixel(const SceneBuffers& buffers,
                                                                    glm::uvec2 pixel,
                                                                    const SampleLevels& levels,
-                                                                   float threshold) {
+                                                                   const PixelPass& pass) {
     const auto traceSample = [&](glm::vec2 position, unsigned& flags) {
         flags = 0;
         return cpu::traceSeed(buffers, position);
     };
-    return resultOf(cpu::samplePixel<float>(traceSample, pixel, levels, threshold));
+    return resultOf(cpu::samplePixel<float>(traceSample, pixel, levels, pass.threshold));
 }
 
 cpu::PixelResult VariantRow<Variant::robust>::pixel(const SceneBuffers& buffers, glm::uvec2 pixel,
-                                                    const SampleLevels& levels, float threshold) {
-    return referencePixel(buffers, pixel, levels, threshold);
+                                                    const SampleLevels& levels, const PixelPass& pass) {
+    return referencePixel(buffers, pixel, levels, pass);
 }
 
 cpu::PixelResult VariantRow<Variant::float64>::pixel(const SceneBuffers64& buffers, glm::uvec2 pixel,
-                                                     const SampleLevels& levels, float threshold) {
-    return referencePixel(buffers, pixel, levels, threshold);
+                                                     const SampleLevels& levels, const PixelPass& pass) {
+    return referencePixel(buffers, pixel, levels, pass);
 }
 
 }  // namespace rt

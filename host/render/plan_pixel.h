@@ -19,10 +19,10 @@ inline cpu::PixelResult retraced(cpu::PixelResult result) {
 
 // The pixel function of one variant of a prepared scene: (pixel, levels) -> PixelResult.
 template <class Row>
-auto variantPixel(const PreparedScene& prepared, float threshold) {
-    return [&buffers = prepared.buffers<Row::variant>(), threshold](glm::uvec2 pixel,
-                                                                    const SampleLevels& levels) {
-        return Row::pixel(buffers, pixel, levels, threshold);
+auto variantPixel(const PreparedScene& prepared, PixelPass pass) {
+    return [&buffers = prepared.buffers<Row::variant>(), pass](glm::uvec2 pixel,
+                                                               const SampleLevels& levels) {
+        return Row::pixel(buffers, pixel, levels, pass);
     };
 }
 
@@ -31,10 +31,11 @@ template <class Use>
 decltype(auto) withPlanPixel(const PreparedScene& prepared, float threshold, Use&& use) {
     const MethodPlan& plan = planOf(prepared.method);
     return visitVariant(plan.trace, [&](auto first) -> decltype(auto) {
-        const auto firstPixel = variantPixel<decltype(first)>(prepared, threshold);
-        if (!plan.whereUncertain) return use(firstPixel);
+        if (!plan.whereUncertain) return use(variantPixel<decltype(first)>(prepared, {threshold}));
+        // The first variant's uncertain pixels are traced again: its traces may end there.
+        const auto firstPixel = variantPixel<decltype(first)>(prepared, {threshold, true});
         return visitVariant(*plan.whereUncertain, [&](auto second) -> decltype(auto) {
-            const auto secondPixel = variantPixel<decltype(second)>(prepared, threshold);
+            const auto secondPixel = variantPixel<decltype(second)>(prepared, {threshold});
             return use([&](glm::uvec2 pixel, const SampleLevels& levels) {
                 const cpu::PixelResult fast = firstPixel(pixel, levels);
                 if (!(fast.flags & RT_FLAG_UNCERTAIN)) return fast;

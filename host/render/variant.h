@@ -26,6 +26,14 @@ inline constexpr std::size_t variantCount = 3;
 
 struct SceneExtent;  // host/scene/acceleration.h
 
+// How a pass traces its pixels on the CPU: the adaptive threshold its levels refine by, and
+// whether the plan traces an uncertain pixel again (the kernel's RT_TRACE_UNTIL_UNCERTAIN), so a
+// reference trace may end at its first doubt.
+struct PixelPass {
+    float threshold = 0;
+    bool untilUncertain = false;
+};
+
 template <Variant V>
 struct VariantRow;
 
@@ -37,7 +45,7 @@ struct VariantRow<Variant::seed> {
     static double boxGrowth(double radius, const SceneExtent& extent);
     static std::span<const std::uint32_t> kernel(bool sampleLoop);
     static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
-                                  const SampleLevels& levels, float threshold);
+                                  const SampleLevels& levels, const PixelPass& pass);
 };
 
 template <>
@@ -48,7 +56,7 @@ struct VariantRow<Variant::robust> {
     static double boxGrowth(double radius, const SceneExtent& extent);
     static std::span<const std::uint32_t> kernel(bool sampleLoop);
     static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
-                                  const SampleLevels& levels, float threshold);
+                                  const SampleLevels& levels, const PixelPass& pass);
 };
 
 template <>
@@ -59,7 +67,7 @@ struct VariantRow<Variant::float64> {
     static double boxGrowth(double radius, const SceneExtent& extent);
     static std::span<const std::uint32_t> kernel(bool sampleLoop);
     static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
-                                  const SampleLevels& levels, float threshold);
+                                  const SampleLevels& levels, const PixelPass& pass);
 };
 
 // Calls f(VariantRow<v>{}): the one switch from a variant chosen at run time to its row.

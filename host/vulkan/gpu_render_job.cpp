@@ -94,7 +94,7 @@ private:
     // The plan's second variant for the pixels its first flagged.
     template <class Row>
     void retrace(Row, const std::vector<std::uint32_t>& pixels, const SampleLevels& levels) {
-        const auto onCpu = [pixel = variantPixel<Row>(job_.prepared, sampling_.threshold)](
+        const auto onCpu = [pixel = variantPixel<Row>(job_.prepared, {sampling_.threshold})](
                                glm::uvec2 at, const SampleLevels& l) { return retraced(pixel(at, l)); };
         const Retrace where = retraceWhere(device_.quirks, needsFloat64<Row>, context_.info.name);
         if (!where.onDevice) {
@@ -134,6 +134,9 @@ private:
     gpu::PushConstants pushConstants(const Tile& tile, const SampleCell& cell,
                                      std::uint32_t sampleFlags) const {
         const auto& buffers = job_.prepared.buffers<Row::variant>();
+        // The plan traces its first variant's uncertain pixels again: their traces may end there.
+        const MethodPlan& plan = planOf(job_.prepared.method);
+        if (plan.whereUncertain && plan.trace == Row::variant) sampleFlags |= RT_TRACE_UNTIL_UNCERTAIN;
         return {
             .imageWidth = std::uint32_t(buffers.width),
             .imageHeight = std::uint32_t(buffers.height),
