@@ -248,6 +248,7 @@ static_assert(sizeof(GpuSphereF64) == 64 && offsetof(GpuSphereF64, radius) == 24
 static_assert(sizeof(GpuMaterialF64) == 32 && offsetof(GpuMaterialF64, reflection) == 24);
 static_assert(sizeof(GpuLightF64) == 64 && offsetof(GpuLightF64, intensity) == 32);
 static_assert(sizeof(GpuCounters) == 16);
+static_assert(RT_WORKGROUP_SIZE_X == 8 && RT_WORKGROUP_SIZE_Y == 8, "tileCell orders an 8 x 8 tile");
 static_assert(sizeof(GpuSampleSum) == 48 && offsetof(GpuSampleSum, samples) == 12 &&
               offsetof(GpuSampleSum, low) == 16 && offsetof(GpuSampleSum, flags) == 28 &&
               offsetof(GpuSampleSum, high) == 32);

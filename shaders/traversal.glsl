@@ -12,10 +12,13 @@ vec3 safeInverse(vec3 d) {
     return vec3(1.0) / mix(min(d, -tiny), max(d, tiny), greaterThanEqual(d, vec3(0.0)));
 }
 
-// What nextLeaf's box tests take of a ray's direction: 1 / d. Without a tree nextLeaf tests no
-// box, and the CPU twin skips the divisions there; here they cost lavapipe less than the branch
-// (the default scene, seed: 3 to 15 % slower on 22.3.6 with it).
-vec3 walkInverse(vec3 d) { return safeInverse(d); }
+// What nextLeaf's box tests take of a ray's direction: 1 / d, worked out only where there is a
+// tree to walk (without one nextLeaf tests no box). NODE_COUNT is a specialisation constant, so
+// the branch is gone by the time lavapipe compiles the pipeline.
+vec3 walkInverse(vec3 d) {
+    if (NODE_COUNT == 0u) return vec3(0.0);
+    return safeInverse(d);
+}
 
 // Where a ray (origin, 1 / direction) enters and leaves a node's box grown by `margin`; it
 // misses when entry > exit. Directions have no zero component (safeInverse above replaces
