@@ -53,7 +53,7 @@ void closestSphere(Ray r, inout float t, out int closest) {
             const GpuSphere s = sphereAt(k);
             float root;
             seedRoot(r, s, root);
-            if (root < t || (root == t && closest >= 0 && s.order < closestOrder)) {
+            if (root <= t && (root < t || (closest >= 0 && s.order < closestOrder))) {
                 t = root;
                 closest = int(k);
                 closestOrder = s.order;

@@ -41,7 +41,7 @@ void closestSphere(const SceneBuffers& scene, const Ray& r, float& t, int& close
             const gpu::GpuSphere& s = scene.spheres[k];
             float root;
             seedRoot(r, s, root);
-            if (root < t || (root == t && closest >= 0 && s.order < closestOrder)) {
+            if (root <= t && (root < t || (closest >= 0 && s.order < closestOrder))) {
                 t = root;
                 closest = int(k);
                 closestOrder = s.order;
