@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -167,6 +168,35 @@ TEST_P(Sampled, AHalfCoveredPixelConvergesToItsCoverage) {
     // 1024 samples: the grid's area is 0.4883 (counted in double), 0.40 steps from the disc's;
     // with the byte's truncation that is less than one step.
     EXPECT_LE(errors.back(), 1.0);
+}
+
+// On a device with a loop limit (lavapipe of Mesa 22.3), a pixel's samples share one
+// invocation where the host's bound on the kernel's loops says they fit its budget; elsewhere
+// (and where they do not fit) it is one dispatch a sample. The bytes are the CPU's either way.
+TEST(SamplesInOneInvocation, WhereTheyFitTheLoopBudget) {
+    const Scene scene = wallWithDisc();  // 2 spheres, 1 light, no tree: 212 iterations a seed sample
+    const auto inOne = [](const RenderReport& report) {
+        return std::ranges::any_of(report.notes, [](const std::string& note) {
+            return note.starts_with("device: a pixel's") && note.ends_with("traced in one invocation");
+        });
+    };
+    const auto renderBoth = [&](Method method, int n, RenderReport& gpuReport) {
+        const RenderSettings settings{.method = method, .sampling = {.gridSize = n}};
+        RenderReport cpuReport;
+        EXPECT_EQ(test::gpu().render(scene, settings, gpuReport),
+                  test::cpu().render(scene, settings, cpuReport)) << n << " x " << n;
+        EXPECT_TRUE(gpuReport.pixelsOnCpu.empty()) << n << " x " << n;
+    };
+    for (int n : {2, 4}) {  // 4 and 16 samples: 848 and 3 392 of the 8 175 iterations
+        RenderReport report;
+        renderBoth(Method::seed, n, report);
+        EXPECT_EQ(inOne(report), test::gpuHasLoopLimit()) << n << " x " << n;
+    }
+    RenderReport many, robust;
+    renderBoth(Method::seed, 8, many);  // 64 samples: 13 568, beyond the budget
+    EXPECT_FALSE(inOne(many));
+    renderBoth(Method::robust, 2, robust);  // the reference kernels' bound is maxBounces
+    EXPECT_FALSE(inOne(robust));
 }
 
 TEST_P(Sampled, AdaptiveCostsExactlyOneRayPerPixelWithoutEdges) {

@@ -129,8 +129,9 @@ struct BackendOptions {
     unsigned threads = 0;               // CPU: 0 means every core
     int maxTilePixels = 0;              // GPU: pixels a dispatch draws at most; 0: 4 Mi
     // GPU: trace every sample of a pixel in one invocation (RT_SAMPLE_GRID), not one dispatch
-    // a sample; by default where the device has no loop limit. Forced on, the loop budget still
-    // holds on a device with a limit (the tests take that path so on lavapipe 22.3).
+    // a sample; by default where the device has no loop limit, or where a pixel's samples fit
+    // its loop budget by the kernel's bound. Forced on, the loop budget still holds on a device
+    // with a limit (the tests take that path so on lavapipe 22.3); forced off, never.
     std::optional<bool> samplesInOneInvocation;
 };
 

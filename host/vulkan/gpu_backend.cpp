@@ -50,6 +50,7 @@ GpuDevice::GpuDevice(std::shared_ptr<Context> shared, int maxTilePixels_,
       quirks(probeQuirks(context)),
       maxTilePixels(maxTilePixels_),
       samplesInOneInvocation(samplesInOneInvocation_.value_or(!quirks.loopLimit)),
+      samplesInOneWhereTheyFit(!samplesInOneInvocation_.has_value()),
       batch(context, std::size_t(maxTilePixels)),
       pipelineCache(context) {}
 

@@ -30,6 +30,9 @@ public:
     DeviceQuirks quirks;
     int maxTilePixels;
     bool samplesInOneInvocation;  // RT_SAMPLE_GRID for a tile's samples (host/render/backend.h)
+    // Not forced either way: on a device with a loop limit, a pixel's samples still share one
+    // invocation where they fit its loop budget (GpuRenderJob::sampleDispatch).
+    bool samplesInOneWhereTheyFit;
     DispatchBatch batch;
     PipelineCache pipelineCache;
 

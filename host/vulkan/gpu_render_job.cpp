@@ -162,20 +162,51 @@ private:
         return sums ? std::min(device_.maxTilePixels, maxSumItems) : device_.maxTilePixels;
     }
 
-    // How the dispatches trace an item's samples (`levels`). Where loops run to their end, one
-    // dispatch traces all of them in order (`inOne`: RT_SAMPLE_GRID for a whole grid,
-    // RT_SAMPLE_ADAPTIVE for adaptive sampling's levels), on items fewer by the samples, so that
-    // a dispatch does no more work than one of a sample each (a display driver's watchdog).
-    // Elsewhere one dispatch a sample, with running sums where there are several.
+    // At most how many loop iterations (spend() calls, shaders/loop_budget.glsl) one sample of
+    // Row's kernel takes on these buffers. A query's walk enters each node once and each leaf's
+    // spheres once, and each of its loops fails one check more: nodes + spheres + 3 leaves + 2
+    // (without a tree: one "leaf" of every sphere). A bounce is one closest-hit query, a shadow
+    // query a light, the light loop and settled()'s three channels; seed follows at most 10
+    // bounces (the tutorial's), the reference kernels maxBounces. nextCell adds one a sample.
+    template <class Row>
+    std::uint64_t loopIterationsPerSample() const {
+        const auto& buffers = job_.prepared.buffers<Row::variant>();
+        const std::uint64_t nodes = buffers.nodes.size(), lights = buffers.lights.size();
+        const std::uint64_t leaves = nodes == 0 ? 1 : nodes;  // no more leaves than nodes
+        const std::uint64_t query = nodes + buffers.spheres.size() + 3 * leaves + 2;
+        const std::uint64_t bounce = query * (1 + lights) + (lights + 1) + 4 + 1;
+        const std::uint64_t bounces = Row::variant == Variant::seed ? 10 : buffers.maxBounces + 1;
+        return bounces * bounce + 2;
+    }
+
+    // How the dispatches trace an item's samples (`levels`). Where loops run to their end, or
+    // where all of an item's samples fit the device's loop budget, one dispatch traces all of
+    // them in order (`inOne`: RT_SAMPLE_GRID for a whole grid, RT_SAMPLE_ADAPTIVE for adaptive
+    // sampling's levels), on items fewer by the samples, so that a dispatch does no more work
+    // than one of a sample each (a display driver's watchdog). Elsewhere one dispatch a sample,
+    // with running sums where there are several.
     struct SampleDispatch {
         std::uint32_t inOne = 0;
         bool sums = false;
         int items = 0;  // at most, in one dispatch
     };
-    SampleDispatch sampleDispatch(const SampleLevels& levels) const {
+    template <class Row>
+    SampleDispatch sampleDispatch(const SampleLevels& levels) {
         const std::size_t samples = samplesIn(levels);
         std::uint32_t inOne = 0;
-        if (device_.samplesInOneInvocation && samples > 1) {
+        bool inOneHere = device_.samplesInOneInvocation;
+        if (!inOneHere && device_.samplesInOneWhereTheyFit && device_.quirks.loopLimit && samples > 1) {
+            const std::uint64_t needs = samples * loopIterationsPerSample<Row>();
+            inOneHere = needs <= device_.quirks.loopBudget();
+            const std::string note = "device: a pixel's " + std::to_string(samples) +
+                                     " samples fit its loop budget (at most " +
+                                     std::to_string(needs) + " of " +
+                                     std::to_string(device_.quirks.loopBudget()) +
+                                     " iterations): traced in one invocation";
+            if (inOneHere && std::ranges::find(report_.notes, note) == report_.notes.end())
+                report_.notes.push_back(note);
+        }
+        if (inOneHere && samples > 1) {
             if (levels == adaptiveLevels())
                 inOne = RT_SAMPLE_ADAPTIVE;
             else if (levels.size() == 1 && levels.front() == gridSamples(int(levels.front().front().n)))
@@ -220,7 +251,7 @@ private:
         checkFits(buffers);
         const std::vector<SampleCell>& cells = levels.front();
         const Image& image = job_.image;
-        const SampleDispatch how = sampleDispatch(levels);
+        const SampleDispatch how = sampleDispatch<Row>(levels);
         const bool grid = how.inOne != 0;
         const TracePipeline& pipeline = device_.pipelineFor<Row>(constantsOf(buffers), grid, report_);
         const int tileWidth = std::min({image.width, maxTileWidth, how.items});
@@ -256,7 +287,7 @@ private:
         if (list.empty()) return;
         const auto& buffers = job_.prepared.buffers<Row::variant>();
         checkFits(buffers);
-        const SampleDispatch how = sampleDispatch(levels);
+        const SampleDispatch how = sampleDispatch<Row>(levels);
         const TracePipeline& pipeline =
             device_.pipelineFor<Row>(constantsOf(buffers), how.inOne != 0, report_);
         const std::size_t chunk = std::min(list.size(), std::size_t(how.items));
