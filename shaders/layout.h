@@ -94,6 +94,8 @@ RT_SHARED uvec2 tileCell(uint index) {
 #define RT_SEED_FAR 2000.0f
 #define RT_SEED_EPSILON 0.1f
 #define RT_FLOAT_MAX 3.402823466e38f
+// Its reflection loop follows a path for at most 10 hits.
+#define RT_SEED_LEVELS 10
 
 // Encodings the host writes and the kernels read, written once for both languages (on the C++
 // side they are inline functions of rt::gpu). A pixel of a pixel list is x | y << 16 (images

@@ -110,7 +110,7 @@ vec3 traceSeed(vec2 pixel) {
         viewRay.start = newStart;
         viewRay.dir = viewRay.dir - reflet * n;
         level++;
-    } while (spend() && coef > 0.0 && level < 10);
+    } while (spend() && coef > 0.0 && level < RT_SEED_LEVELS);
     return colour;
 }
 

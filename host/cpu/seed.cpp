@@ -97,7 +97,7 @@ bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t) {
         viewRay.start = newStart;
         viewRay.dir = viewRay.dir - reflet * n;
         level++;
-    } while (coef > 0.0f && level < 10);
+    } while (coef > 0.0f && level < RT_SEED_LEVELS);
     return colour;
 }
 

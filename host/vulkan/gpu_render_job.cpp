@@ -175,7 +175,8 @@ private:
         const std::uint64_t leaves = nodes == 0 ? 1 : nodes;  // no more leaves than nodes
         const std::uint64_t query = nodes + buffers.spheres.size() + 3 * leaves + 2;
         const std::uint64_t bounce = query * (1 + lights) + (lights + 1) + 4 + 1;
-        const std::uint64_t bounces = Row::variant == Variant::seed ? 10 : buffers.maxBounces + 1;
+        const std::uint64_t bounces =
+            Row::variant == Variant::seed ? RT_SEED_LEVELS : buffers.maxBounces + 1;
         return bounces * bounce + 2;
     }
 
