@@ -67,7 +67,7 @@ RT_SHARED uvec2 tileCell(uint index) {
 #define RT_SAMPLE_RESOLVE 16u   // trace nothing: write every item's average so far
 #define RT_SAMPLE_GRID 32u      // every cell of the gridSize x gridSize grid, in one invocation
 #define RT_SAMPLE_ADAPTIVE 64u  // a listed pixel's adaptive levels (supersampling.h), in one invocation
-                                // (devices without a loop limit): writes the average
+                                // (where the device allows, as RT_SAMPLE_GRID): writes the average
 #define RT_TRACE_UNTIL_UNCERTAIN 128u  // the plan traces an uncertain pixel again (method auto):
                                        // its float colour is not kept, so a trace ends at its doubt
 

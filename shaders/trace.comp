@@ -1,9 +1,9 @@
 #version 450
 // One invocation traces one sample of one item (a pixel of the tile, or of a pixel list)
 // through the whole reflection loop and adds it to the item's sum; the host dispatches sample
-// after sample (host/vulkan/gpu_render_job.cpp). Where the device has no loop limit, one
-// invocation of the RT_SAMPLE_LOOP build traces all of an item's samples instead
-// (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE). Built once per method: RT_METHOD_SEED (the
+// after sample (host/vulkan/gpu_render_job.cpp). Where the device has no loop limit, or the
+// samples fit its loop budget, one invocation of the RT_SAMPLE_LOOP build traces all of an
+// item's samples instead (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE). Built once per method: RT_METHOD_SEED (the
 // tutorial), RT_METHOD_REFERENCE (in float, or in double with RT_FLOAT64). The CPU twin is
 // host/cpu/trace.h, function for function.
 #extension GL_GOOGLE_include_directive : require
@@ -123,7 +123,8 @@ bool nextCell(SAMPLE_SUM_T s, inout uint n, inout uint k, out uvec2 cell) {
 }
 
 // RT_SAMPLE_LOOP: all of the item's samples (RT_SAMPLE_GRID or RT_SAMPLE_ADAPTIVE) in this one
-// invocation, summed as one dispatch a sample sums them; for devices without a loop limit.
+// invocation, summed as one dispatch a sample sums them; where the host chose it
+// (GpuRenderJob::sampleDispatch).
 uint traceSamples(uvec2 pixel, out uint samples) {
     SAMPLE_SUM_T s;
     s.samples = 0u;

@@ -49,8 +49,7 @@ GpuDevice::GpuDevice(std::shared_ptr<Context> shared, int maxTilePixels_,
       context(*sharedContext),
       quirks(probeQuirks(context)),
       maxTilePixels(maxTilePixels_),
-      samplesInOneInvocation(samplesInOneInvocation_.value_or(!quirks.loopLimit)),
-      samplesInOneWhereTheyFit(!samplesInOneInvocation_.has_value()),
+      samplesInOneInvocation(samplesInOneInvocation_),
       batch(context, std::size_t(maxTilePixels)),
       pipelineCache(context) {}
 

@@ -29,10 +29,8 @@ public:
     Context& context;
     DeviceQuirks quirks;
     int maxTilePixels;
-    bool samplesInOneInvocation;  // RT_SAMPLE_GRID for a tile's samples (host/render/backend.h)
-    // Not forced either way: on a device with a loop limit, a pixel's samples still share one
-    // invocation where they fit its loop budget (GpuRenderJob::sampleDispatch).
-    bool samplesInOneWhereTheyFit;
+    // Forced on or off (host/render/backend.h); unset, GpuRenderJob::sampleDispatch decides.
+    std::optional<bool> samplesInOneInvocation;
     DispatchBatch batch;
     PipelineCache pipelineCache;
 

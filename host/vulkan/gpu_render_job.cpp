@@ -195,26 +195,30 @@ private:
     SampleDispatch sampleDispatch(const SampleLevels& levels) {
         const std::size_t samples = samplesIn(levels);
         std::uint32_t inOne = 0;
-        bool inOneHere = device_.samplesInOneInvocation;
-        if (!inOneHere && device_.samplesInOneWhereTheyFit && device_.quirks.loopLimit && samples > 1) {
-            const std::uint64_t needs = samples * loopIterationsPerSample<Row>();
-            inOneHere = needs <= device_.quirks.loopBudget();
-            const std::string note = "device: a pixel's " + std::to_string(samples) +
-                                     " samples fit its loop budget (at most " +
-                                     std::to_string(needs) + " of " +
-                                     std::to_string(device_.quirks.loopBudget()) +
-                                     " iterations): traced in one invocation";
-            if (inOneHere && std::ranges::find(report_.notes, note) == report_.notes.end())
-                report_.notes.push_back(note);
-        }
-        if (inOneHere && samples > 1) {
-            if (levels == adaptiveLevels())
-                inOne = RT_SAMPLE_ADAPTIVE;
-            else if (levels.size() == 1 && levels.front() == gridSamples(int(levels.front().front().n)))
-                inOne = RT_SAMPLE_GRID;
-        }
+        if (samples > 1 && levels == adaptiveLevels())
+            inOne = RT_SAMPLE_ADAPTIVE;
+        else if (samples > 1 && levels.size() == 1 &&
+                 levels.front() == gridSamples(int(levels.front().front().n)))
+            inOne = RT_SAMPLE_GRID;
+        const std::optional<bool> forced = device_.samplesInOneInvocation;
+        if (inOne && !(forced ? *forced : samplesFitLoopBudget<Row>(samples))) inOne = 0;
         if (inOne) return {inOne, false, std::max(1, maxItems(false) / int(samples))};
         return {0, samples > 1, maxItems(samples > 1)};
+    }
+
+    // Whether an item's `samples` may share one invocation without being cut short: always
+    // where loops run to their end, else where they fit the loop budget (which a note says).
+    template <class Row>
+    bool samplesFitLoopBudget(std::size_t samples) {
+        if (!device_.quirks.loopLimit) return true;
+        const std::uint64_t needs = samples * loopIterationsPerSample<Row>();
+        if (needs > device_.quirks.loopBudget()) return false;
+        const std::string note = "device: a pixel's " + std::to_string(samples) +
+                                 " samples fit its loop budget (at most " + std::to_string(needs) +
+                                 " of " + std::to_string(device_.quirks.loopBudget()) +
+                                 " iterations): traced in one invocation";
+        if (std::ranges::find(report_.notes, note) == report_.notes.end()) report_.notes.push_back(note);
+        return true;
     }
 
     // Sorts one traced pixel: into the image and its flags, or into the leftovers.
