@@ -23,6 +23,7 @@ add_executable(raytrace_tests
   letterbox_test.cpp
   parity_test.cpp
   parse_test.cpp
+  pixel_run_test.cpp
   plot_test.cpp
   prepare_test.cpp
   preview_state_test.cpp

@@ -2,7 +2,7 @@
 
 #include "base/timer.h"
 #include "cpu/parallel_for.h"
-#include "render/plan_pixel.h"
+#include "render/plan_run.h"
 
 #include <thread>
 #include <vector>
@@ -11,36 +11,34 @@ namespace rt {
 
 namespace {
 
-using cpu::PixelResult;
+using cpu::PixelRun;
 
-// One render on the CPU: the sampling of host/render/supersampling.h around the plan's pixel
-// function, the first pass over every pixel, then adaptive sampling's refine pass.
+// One render on the CPU: the sampling of host/render/supersampling.h around the plan's run
+// function, the first pass over every row, then adaptive sampling's refine pass.
 class CpuRenderJob {
 public:
     CpuRenderJob(RenderJob& job, unsigned threads) : job_(job), threads_(threads) {}
 
     void run() {
         const Timer timer;
-        withPlanPixel(job_.prepared, job_.settings.sampling.threshold,
-                      [&](const auto& tracePixel) { renderSampled(tracePixel); });
+        withPlanRun(job_.prepared, job_.settings.sampling.threshold,
+                    [&](const auto& traceRun) { renderSampled(traceRun); });
         job_.report.traceMs += timer.milliseconds();
     }
 
 private:
-    template <class TracePixel>
-    void renderSampled(const TracePixel& tracePixel) {
+    template <class TraceRun>
+    void renderSampled(const TraceRun& traceRun) {
         Image& image = job_.image;
         const SampleLevels first = firstPass(job_.settings.sampling);
         const unsigned firstRow = unsigned(job_.rows.first);
+        const unsigned width = unsigned(image.width);
         job_.report.primaryRays += cpu::parallelFor(std::size_t(image.height), threads_, [&](std::size_t row) {
-            std::uint64_t rays = 0;
-            for (int x = 0; x < image.width; ++x) {
-                const PixelResult r = tracePixel(glm::uvec2(unsigned(x), firstRow + unsigned(row)), first);
-                image.at(x, int(row)) = r.rgb;
-                job_.flags[row * std::size_t(image.width) + std::size_t(x)] = r.flags;
-                rays += r.rays;
-            }
-            return rays;
+            return traceRun(PixelRun{.first = {0u, firstRow + unsigned(row)},
+                                     .count = width,
+                                     .rgb = &image.at(0, int(row)),
+                                     .flags = &job_.flags[row * width]},
+                            first);
         });
         if (!job_.settings.sampling.adaptive) return;
         const std::vector<glm::uvec2> refine = pixelsToRefine(image, job_.settings.sampling.threshold);
@@ -48,10 +46,11 @@ private:
         Image refined = image;
         job_.report.primaryRays += cpu::parallelFor(refine.size(), threads_, [&](std::size_t item) {
             const glm::uvec2 pixel = refine[item];  // in the band's rows
-            const PixelResult r = tracePixel(pixel + glm::uvec2(0, firstRow), adaptiveLevels());
-            refined.at(int(pixel.x), int(pixel.y)) = r.rgb;
-            job_.flags[std::size_t(pixel.y) * std::size_t(image.width) + pixel.x] = r.flags;
-            return std::uint64_t(r.rays);
+            return traceRun(PixelRun{.first = pixel + glm::uvec2(0, firstRow),
+                                     .count = 1,
+                                     .rgb = &refined.at(int(pixel.x), int(pixel.y)),
+                                     .flags = &job_.flags[std::size_t(pixel.y) * width + pixel.x]},
+                            adaptiveLevels());
         });
         image = std::move(refined);
     }

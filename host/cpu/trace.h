@@ -4,9 +4,11 @@
 // method's traceSample as an argument (host/cpu/trace_pixel.cpp gives one per variant). The
 // host's loop of dispatches, sample after sample in the order of host/render/supersampling.h,
 // and the kernel's own sample loop where it has one (traceSamples and nextCell), are
-// samplePixel()'s loop, so every sum rounds as the kernel's does.
+// samplePixel()'s loop, so every sum rounds as the kernel's does. traceRun() is a row of
+// invocations: a run of pixels, each as one invocation packs it.
 #pragma once
 
+#include "cpu/pixel_run.h"
 #include "cpu/sampling.h"
 #include "image/image.h"
 #include "render/supersampling.h"
@@ -79,13 +81,6 @@ template <class Real, class TraceSample>
 SampleSum<Real> samplePixel(const TraceSample& traceSample, glm::uvec2 pixel,
                             const SampleLevels& levels, float threshold) {
     SampleSum<Real> s;
-    // One sample at the pixel's own position (--spp 1, the tutorial's ray): the sum is that
-    // sample, as trace.comp's one dispatch writes it; there is nothing to place or to spread.
-    if (levels.size() == 1 && levels[0].size() == 1 && levels[0][0] == SampleCell{}) {
-        s.sum = traceSample(glm::vec2(pixel), s.flags);
-        s.samples = 1;
-        return s;
-    }
     for (std::size_t level = 0; level < levels.size(); ++level) {
         if (level > 0 && level + 1 == levels.size() && samplesAgree(s, threshold)) break;
         for (const SampleCell& cell : levels[level]) {
@@ -95,6 +90,34 @@ SampleSum<Real> samplePixel(const TraceSample& traceSample, glm::uvec2 pixel,
         }
     }
     return s;
+}
+
+// A run of pixels, each sampled and averaged as trace.comp packs it; returns the rays traced.
+// One sample at the pixel's own position (--spp 1, the tutorial's ray) is that sample, as
+// trace.comp's one dispatch writes it: nothing to place, sum or spread, and the run's loop is
+// the tutorial's loop over x.
+template <class Real, class TraceSample>
+std::uint64_t traceRun(const TraceSample& traceSample, const PixelRun& run,
+                       const SampleLevels& levels, float threshold) {
+    if (levels.size() == 1 && levels[0].size() == 1 && levels[0][0] == SampleCell{}) {
+        for (unsigned x = 0; x < run.count; ++x) {
+            unsigned flags = 0;
+            const glm::vec<3, Real> colour = traceSample(glm::vec2(run.first + glm::uvec2(x, 0u)), flags);
+            const PackedPixel packed = packPixel(colour, flags);
+            run.rgb[x] = packed.rgb;
+            run.flags[x] = packed.flags;
+        }
+        return run.count;
+    }
+    std::uint64_t rays = 0;
+    for (unsigned x = 0; x < run.count; ++x) {
+        const SampleSum<Real> s = samplePixel<Real>(traceSample, run.first + glm::uvec2(x, 0u), levels, threshold);
+        const PackedPixel packed = averagePixel(s);
+        run.rgb[x] = packed.rgb;
+        run.flags[x] = packed.flags;
+        rays += s.samples;
+    }
+    return rays;
 }
 
 }  // namespace rt::cpu

@@ -1,12 +1,12 @@
 // The tracer's variants, one row each: the arithmetic a kernel and its CPU twin share. A
 // method (host/render/method.h) is a plan over these rows. Each row carries its real type, how
 // the scene is prepared for it, how far its rounding can move a hit (the BVH grows its boxes by
-// that), its kernel's SPIR-V and its CPU pixel function. Adding a variant adds an enumerator, a
-// specialisation below, its case in visitVariant() and its members' definitions, each beside its
-// concept (DEVELOPERS.md, "Adding a method").
+// that), its kernel's SPIR-V and its CPU pixel function, over a run of a row's pixels. Adding a
+// variant adds an enumerator, a specialisation below, its case in visitVariant() and its
+// members' definitions, each beside its concept (DEVELOPERS.md, "Adding a method").
 #pragma once
 
-#include "cpu/pixel_result.h"
+#include "cpu/pixel_run.h"
 #include "render/supersampling.h"
 #include "scene/prepare.h"
 
@@ -44,7 +44,7 @@ struct VariantRow<Variant::seed> {
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
     static std::span<const std::uint32_t> kernel(bool sampleLoop);
-    static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
+    static std::uint64_t traceRun(const SceneBuffersOf<Real>& buffers, const cpu::PixelRun& run,
                                   const SampleLevels& levels, const PixelPass& pass);
 };
 
@@ -55,7 +55,7 @@ struct VariantRow<Variant::robust> {
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
     static std::span<const std::uint32_t> kernel(bool sampleLoop);
-    static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
+    static std::uint64_t traceRun(const SceneBuffersOf<Real>& buffers, const cpu::PixelRun& run,
                                   const SampleLevels& levels, const PixelPass& pass);
 };
 
@@ -66,7 +66,7 @@ struct VariantRow<Variant::float64> {
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
     static std::span<const std::uint32_t> kernel(bool sampleLoop);
-    static cpu::PixelResult pixel(const SceneBuffersOf<Real>& buffers, glm::uvec2 pixel,
+    static std::uint64_t traceRun(const SceneBuffersOf<Real>& buffers, const cpu::PixelRun& run,
                                   const SampleLevels& levels, const PixelPass& pass);
 };
 

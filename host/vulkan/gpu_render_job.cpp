@@ -5,7 +5,7 @@
 #include "cpu/parallel_for.h"
 #include "layout.h"
 #include "render/method_report.h"
-#include "render/plan_pixel.h"
+#include "render/plan_run.h"
 #include "render/tiles.h"
 #include "vulkan/fallback_policy.h"
 #include "vulkan/workgroup_order.h"
@@ -16,8 +16,6 @@
 namespace rt::vulkan {
 
 namespace {
-
-using cpu::PixelResult;
 
 constexpr int maxTileWidth = 4096;
 // A dispatch that keeps running sums (48 bytes an item, 96 in double) draws at most 1 Mi
@@ -86,16 +84,20 @@ private:
         const MethodPlan& plan = planOf(job_.prepared.method);
         if (plan.whereUncertain)
             visitVariant(*plan.whereUncertain, [&](auto row) { retrace(row, left.uncertain, levels); });
-        withPlanPixel(job_.prepared, sampling_.threshold, [&](const auto& planPixel) {
-            finishOnCpu(left.unfinished, levels, planPixel, loopLimitReason(context_.info.name));
+        withPlanRun(job_.prepared, sampling_.threshold, [&](const auto& planRun) {
+            finishOnCpu(left.unfinished, levels, planRun, loopLimitReason(context_.info.name));
         });
     }
 
     // The plan's second variant for the pixels its first flagged.
     template <class Row>
     void retrace(Row, const std::vector<std::uint32_t>& pixels, const SampleLevels& levels) {
-        const auto onCpu = [pixel = variantPixel<Row>(job_.prepared, {sampling_.threshold})](
-                               glm::uvec2 at, const SampleLevels& l) { return retraced(pixel(at, l)); };
+        const auto onCpu = [traceRun = variantRun<Row>(job_.prepared, {sampling_.threshold})](
+                               const cpu::PixelRun& run, const SampleLevels& l) {
+            const std::uint64_t rays = traceRun(run, l);
+            markRetraced(run);
+            return rays;
+        };
         const Retrace where = retraceWhere(device_.quirks, needsFloat64<Row>, context_.info.name);
         if (!where.onDevice) {
             finishOnCpu(pixels, levels, onCpu, where.why);
@@ -340,19 +342,20 @@ private:
     // Pixels traced whole on the CPU with the same samples: the same bytes without the
     // device's loop limit, or the plan's second pass where the policy keeps it off the device.
     // Their rays count too, beside what the device spent on them before it gave up.
-    template <class CpuPixel>
+    template <class CpuRun>
     void finishOnCpu(const std::vector<std::uint32_t>& positions, const SampleLevels& levels,
-                     const CpuPixel& cpuPixel, const std::string& why) {
+                     const CpuRun& cpuRun, const std::string& why) {
         if (positions.empty()) return;
         report_.pixelsOnCpu[why] += positions.size();
         const Timer timer;
         const unsigned threads = positions.size() > 1024 ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
         report_.primaryRays += cpu::parallelFor(positions.size(), threads, [&](std::size_t i) {
             const glm::uvec2 at = gpu::unpackPosition(positions[i]);
-            const PixelResult r = cpuPixel(at, levels);
-            job_.image.pixels[job_.indexOf(at)] = r.rgb;
-            job_.flags[job_.indexOf(at)] = r.flags;
-            return std::uint64_t(r.rays);
+            return cpuRun(cpu::PixelRun{.first = at,
+                                        .count = 1,
+                                        .rgb = &job_.image.pixels[job_.indexOf(at)],
+                                        .flags = &job_.flags[job_.indexOf(at)]},
+                          levels);
         });
         report_.traceMs += timer.milliseconds();
     }
