@@ -1,7 +1,8 @@
 """The targets of issues 12 (the compute path wins) and 13 (auto at the price of float), met or
 not, from raytrace-bench's rows (best from `--plan targets`, scripts/bench-lavapipes); and auto
 against seed and robust on every scene. bench/plot.py writes both tables: each target per
-results file (one run on one driver: its figures measured side by side), the auto table over
+results file (one driver's: one run, or each case's median round of several from
+bench/merge_rounds.py; its figures measured side by side), the auto table over
 the files' rows merged (a gpu peer per driver)."""
 
 import re
@@ -221,8 +222,9 @@ def driver_label(rows):
 def targets_table(runs):
     labels = [driver_label(rows) for rows in runs]
     lines = ["### Targets (issues 12 and 13)", "",
-             f"Each figure from one run on one driver (plan `{runs[0][0]['plan']}`, "
-             f"{runs[0][0]['host_cpu']}, {int(runs[0][0]['host_threads'])} threads, "
+             f"Each figure from one driver's results file: one run, or each case's median round of "
+             f"several (`bench/merge_rounds.py`) (plan `{runs[0][0]['plan']}`, "
+             f"{runs[0][0]['host_cpu']}, {int(runs[0][0]['host_threads'])} threads, first case "
              f"{runs[0][0]['date']}); ratios of median trace times at 1 spp unless said.", "",
              "| target | asks | " + " | ".join(f"{label} | met?" for label in labels) + " |",
              "|---|---|" + "---|---|" * len(runs)]

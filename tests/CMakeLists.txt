@@ -21,6 +21,7 @@ add_executable(raytrace_tests
   install_test.cpp
   keys_test.cpp
   letterbox_test.cpp
+  merge_rounds_test.cpp
   parity_test.cpp
   parse_test.cpp
   pixel_run_test.cpp
