@@ -58,6 +58,7 @@ RT_SHARED uvec2 tileCell(uint index) {
 #define RT_SPEC_SPHERE_COUNT 0
 #define RT_SPEC_LIGHT_COUNT 1
 #define RT_SPEC_NODE_COUNT 2
+#define RT_SPEC_SAMPLE_SPREAD 3  // the sums keep low and high: adaptive sampling's kernel
 
 // What a dispatch does with its sample (PushConstants::sampleFlags).
 #define RT_SAMPLE_FIRST 1u      // the item's first sample: its sum starts here

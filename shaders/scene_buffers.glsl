@@ -1,14 +1,18 @@
 // The scene as the host prepared it (host/scene/prepare.h), in the kernel's precision
 // (shaders/real.glsl), and what the kernel reads and writes as it samples. Spheres, materials,
 // lights and BVH nodes come through uniform texel buffers that hold shaders/layout.h's structs
-// byte for byte; the functions below read one struct back from its texels. The counts are
-// specialisation constants.
+// byte for byte; the functions below read one struct back from its texels. The counts, and
+// whether the sums keep a spread, are specialisation constants.
 #ifndef RT_SCENE_BUFFERS_GLSL
 #define RT_SCENE_BUFFERS_GLSL
 
 layout(constant_id = RT_SPEC_SPHERE_COUNT) const uint SPHERE_COUNT = 1u;
 layout(constant_id = RT_SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
 layout(constant_id = RT_SPEC_NODE_COUNT) const uint NODE_COUNT = 0u;
+// Whether the sums keep their samples' spread (adaptive sampling asks whether they agree): a
+// constant, so that a fixed grid's kernel has no code for it (lavapipe 22.3 runs both sides of
+// every branch).
+layout(constant_id = RT_SPEC_SAMPLE_SPREAD) const bool SAMPLE_SPREAD = true;
 
 layout(std430, binding = RT_BINDING_PIXELS) writeonly buffer Pixels { uint pixels[]; };
 layout(std430, binding = RT_BINDING_PIXEL_LIST) readonly buffer PixelList { uint pixelList[]; };

@@ -78,11 +78,31 @@ void addTo(inout SAMPLE_SUM_T s, VEC3 colour, uint flags, bool first) {
     }
 }
 
-// Adds in the order the host dispatches the samples: the order of the CPU's loop.
+// Adds in the order the host dispatches the samples: the order of the CPU's loop. The sum is
+// read only after its first sample, and its spread (low, high) only in a kernel whose dispatches
+// ask whether the samples agree (SAMPLE_SPREAD: adaptive sampling's), so a fixed grid's dispatch
+// moves 5 of the sum's 11 words: lavapipe moves storage-buffer words lane by lane.
 void addSample(uint item, VEC3 colour, uint flags) {
-    SAMPLE_SUM_T s = sums[item];
-    addTo(s, colour, flags, hasFlag(RT_SAMPLE_FIRST));
-    sums[item] = s;
+    const bool first = hasFlag(RT_SAMPLE_FIRST), spread = SAMPLE_SPREAD;
+    SAMPLE_SUM_T s;
+    s.low = s.high = VEC3(0);
+    if (!first) {
+        s.sum = sums[item].sum;
+        s.samples = sums[item].samples;
+        s.flags = sums[item].flags;
+        if (spread) {
+            s.low = sums[item].low;
+            s.high = sums[item].high;
+        }
+    }
+    addTo(s, colour, flags, first);
+    sums[item].sum = s.sum;
+    sums[item].samples = s.samples;
+    sums[item].flags = s.flags;
+    if (spread) {
+        sums[item].low = s.low;
+        sums[item].high = s.high;
+    }
 }
 
 uint averagePixel(SAMPLE_SUM_T s) {

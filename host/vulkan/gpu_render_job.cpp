@@ -24,10 +24,14 @@ constexpr int maxSumItems = 1 << 20;
 
 constexpr std::string_view noTimestamps = "the device has no timestamps: trace time is wall-clock";
 
+// The kernel's specialisation for a scene and a sampling: only adaptive sampling asks whether a
+// pixel's samples agree, so only its sums keep their spread.
 template <class Real>
-KernelConstants constantsOf(const SceneBuffersOf<Real>& buffers) {
-    return {std::uint32_t(buffers.spheres.size()), std::uint32_t(buffers.lights.size()),
-            std::uint32_t(buffers.nodes.size())};
+KernelConstants constantsOf(const SceneBuffersOf<Real>& buffers, const Sampling& sampling) {
+    return {.spheres = std::uint32_t(buffers.spheres.size()),
+            .lights = std::uint32_t(buffers.lights.size()),
+            .nodes = std::uint32_t(buffers.nodes.size()),
+            .sampleSpread = sampling.adaptive ? 1u : 0u};
 }
 
 Rgb8 rgbOf(std::uint32_t pixel) {
@@ -260,7 +264,7 @@ private:
         const Image& image = job_.image;
         const SampleDispatch how = sampleDispatch<Row>(levels);
         const bool grid = how.inOne != 0;
-        const TracePipeline& pipeline = device_.pipelineFor<Row>(constantsOf(buffers), grid, report_);
+        const TracePipeline& pipeline = device_.pipelineFor<Row>(constantsOf(buffers, sampling_), grid, report_);
         const int tileWidth = std::min({image.width, maxTileWidth, how.items});
         const int tileHeight = std::max(1, std::min(image.height, how.items / tileWidth));
         DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
@@ -296,7 +300,7 @@ private:
         checkFits(buffers);
         const SampleDispatch how = sampleDispatch<Row>(levels);
         const TracePipeline& pipeline =
-            device_.pipelineFor<Row>(constantsOf(buffers), how.inOne != 0, report_);
+            device_.pipelineFor<Row>(constantsOf(buffers, sampling_), how.inOne != 0, report_);
         const std::size_t chunk = std::min(list.size(), std::size_t(how.items));
         const int width = int(std::min<std::size_t>(chunk, maxTileWidth));
         const int height = int((chunk + std::size_t(width) - 1) / std::size_t(width));

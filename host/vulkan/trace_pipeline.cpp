@@ -64,7 +64,9 @@ vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::Pipeli
         vk::SpecializationMapEntry{.constantID = RT_SPEC_LIGHT_COUNT,
                                    .offset = offsetof(KernelConstants, lights), .size = 4},
         vk::SpecializationMapEntry{.constantID = RT_SPEC_NODE_COUNT,
-                                   .offset = offsetof(KernelConstants, nodes), .size = 4}};
+                                   .offset = offsetof(KernelConstants, nodes), .size = 4},
+        vk::SpecializationMapEntry{.constantID = RT_SPEC_SAMPLE_SPREAD,
+                                   .offset = offsetof(KernelConstants, sampleSpread), .size = 4}};
     const vk::SpecializationInfo specialisation{.mapEntryCount = std::uint32_t(entries.size()),
                                                 .pMapEntries = entries.data(),
                                                 .dataSize = sizeof constants,
