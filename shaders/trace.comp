@@ -81,8 +81,9 @@ void addTo(inout SAMPLE_SUM_T s, VEC3 colour, uint flags, bool first) {
 // Adds in the order the host dispatches the samples: the order of the CPU's loop. The sum is
 // read only after its first sample, and its spread (low, high) only in a kernel whose dispatches
 // ask whether the samples agree (SAMPLE_SPREAD: adaptive sampling's), so a fixed grid's dispatch
-// moves 5 of the sum's 11 words: lavapipe moves storage-buffer words lane by lane.
-void addSample(uint item, VEC3 colour, uint flags) {
+// moves 5 of the sum's 11 words: lavapipe moves storage-buffer words lane by lane. Returns the
+// sum as it now stands, so that the last sample's dispatch averages it without reading it back.
+SAMPLE_SUM_T addSample(uint item, VEC3 colour, uint flags) {
     const bool first = hasFlag(RT_SAMPLE_FIRST), spread = SAMPLE_SPREAD;
     SAMPLE_SUM_T s;
     s.low = s.high = VEC3(0);
@@ -103,6 +104,7 @@ void addSample(uint item, VEC3 colour, uint flags) {
         sums[item].low = s.low;
         sums[item].high = s.high;
     }
+    return s;
 }
 
 uint averagePixel(SAMPLE_SUM_T s) {
@@ -192,7 +194,7 @@ void main() {
         pixels[item] = packPixel(colour, flags);  // one sample: no sum to keep
         return;
     }
-    addSample(item, colour, flags);
-    if (hasFlag(RT_SAMPLE_LAST)) pixels[item] = averagePixel(sums[item]);
+    const SAMPLE_SUM_T s = addSample(item, colour, flags);
+    if (hasFlag(RT_SAMPLE_LAST)) pixels[item] = averagePixel(s);
 #endif
 }

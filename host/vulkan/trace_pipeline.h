@@ -10,7 +10,8 @@
 
 namespace rt::vulkan {
 
-// The values of shaders/layout.h's RT_SPEC_... constants: the scene's counts.
+// The values of shaders/layout.h's RT_SPEC_... constants: the scene's counts, and whether the
+// sums keep their spread.
 struct KernelConstants {
     std::uint32_t spheres = 0, lights = 0, nodes = 0;
     std::uint32_t sampleSpread = 1;  // a VkBool32: adaptive sampling's sums keep low and high
