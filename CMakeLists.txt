@@ -97,6 +97,7 @@ add_library(raytracer STATIC
   host/scene/scene_file.cpp
   host/scene/sections.cpp
   host/scene/prepare.cpp
+  host/scene/settle_bound.cpp
   host/scene/acceleration.cpp
   host/accel/bvh.cpp
   host/scene/random_scene.cpp

@@ -61,12 +61,12 @@ RT_SHARED uvec2 tileCell(uint index) {
 #define RT_SPEC_SAMPLE_SPREAD 3  // the sums keep low and high: adaptive sampling's kernel
 
 // What a dispatch does with its sample (PushConstants::sampleFlags).
-#define RT_SAMPLE_FIRST 1u      // the item's first sample: its sum starts here
+#define RT_SAMPLE_FIRST 1u      // the item's first sample (or chunk of them): its sum starts here
 #define RT_SAMPLE_LAST 2u       // the item's last: write the average to pixels
 #define RT_SAMPLE_LIST 4u       // items are the pixel list's pixels, not the tile's
 #define RT_SAMPLE_UNSETTLED 8u  // only items whose samples so far differ beyond the threshold
 #define RT_SAMPLE_RESOLVE 16u   // trace nothing: write every item's average so far
-#define RT_SAMPLE_GRID 32u      // every cell of the gridSize x gridSize grid, in one invocation
+#define RT_SAMPLE_GRID 32u      // cells of the gridSize x gridSize grid (firstCell ...) in one invocation
 #define RT_SAMPLE_ADAPTIVE 64u  // a listed pixel's adaptive levels (supersampling.h), in one invocation
                                 // (where the device allows, as RT_SAMPLE_GRID): writes the average
 #define RT_TRACE_UNTIL_UNCERTAIN 128u  // the plan traces an uncertain pixel again (method auto):
@@ -207,8 +207,8 @@ RT_STRUCT64(GpuSampleSumF64) {
 // sample for each of its items: the pixels of a tile (the invocation at (i, j) draws pixel
 // tileOrigin + (i, j)) or, with RT_SAMPLE_LIST, pixel pixelList[j * tileWidth + i]. The sample
 // is cell (sampleX, sampleY) of the gridSize x gridSize grid over the pixel
-// (host/render/supersampling.h). One sample a dispatch, never a loop over samples inside one
-// invocation: lavapipe would end its loops (above).
+// (host/render/supersampling.h). With RT_SAMPLE_GRID or RT_SAMPLE_ADAPTIVE an invocation loops
+// over several samples instead, where the host knows they fit the device's loop budget.
 RT_STRUCT(PushConstants) {
     uint imageWidth;
     uint imageHeight;
@@ -235,8 +235,10 @@ RT_STRUCT(PushConstants) {
     // workgroups, so a stride that scatters them gives every thread a share of the costly
     // parts of the image (host/vulkan/workgroup_order.h).
     uint workgroupStride;
-    uint pad1;
-    uint pad2;
+    // RT_SAMPLE_GRID: the grid's cells this invocation traces, row by row from cell firstCell
+    // (a chunk of them where the device's loop budget holds no more).
+    uint firstCell;
+    uint cellCount;
 };
 
 #ifdef __cplusplus
@@ -262,7 +264,8 @@ static_assert(sizeof(PushConstants) == 80 && offsetof(PushConstants, sceneExtent
               offsetof(PushConstants, remainingBound) == 32 &&
               offsetof(PushConstants, maxBounces) == 44 && offsetof(PushConstants, sampleX) == 48 &&
               offsetof(PushConstants, sampleFlags) == 60 && offsetof(PushConstants, threshold) == 64 &&
-              offsetof(PushConstants, workgroupStride) == 68);
+              offsetof(PushConstants, workgroupStride) == 68 &&
+              offsetof(PushConstants, firstCell) == 72 && offsetof(PushConstants, cellCount) == 76);
 }  // namespace rt::gpu
 #endif
 

@@ -3,7 +3,8 @@
 // through the whole reflection loop and adds it to the item's sum; the host dispatches sample
 // after sample (host/vulkan/gpu_render_job.cpp). Where the device has no loop limit, or the
 // samples fit its loop budget, one invocation of the RT_SAMPLE_LOOP build traces all of an
-// item's samples instead (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE). Built once per method: RT_METHOD_SEED (the
+// item's samples instead (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE), or a grid's in chunks where only
+// some fit. Built once per method: RT_METHOD_SEED (the
 // tutorial), RT_METHOD_REFERENCE (in float, or in double with RT_FLOAT64). The CPU twin is
 // host/cpu/trace.h, function for function.
 #extension GL_GOOGLE_include_directive : require
@@ -78,32 +79,41 @@ void addTo(inout SAMPLE_SUM_T s, VEC3 colour, uint flags, bool first) {
     }
 }
 
-// Adds in the order the host dispatches the samples: the order of the CPU's loop. The sum is
-// read only after its first sample, and its spread (low, high) only in a kernel whose dispatches
-// ask whether the samples agree (SAMPLE_SPREAD: adaptive sampling's), so a fixed grid's dispatch
-// moves 5 of the sum's 11 words: lavapipe moves storage-buffer words lane by lane. Returns the
-// sum as it now stands, so that the last sample's dispatch averages it without reading it back.
-SAMPLE_SUM_T addSample(uint item, VEC3 colour, uint flags) {
-    const bool first = hasFlag(RT_SAMPLE_FIRST), spread = SAMPLE_SPREAD;
+// An item's running sum from the buffer: read only after its first sample, and its spread
+// (low, high) only in a kernel whose dispatches ask whether the samples agree (SAMPLE_SPREAD:
+// adaptive sampling's), so a fixed grid's dispatch moves 5 of the sum's 11 words: lavapipe
+// moves storage-buffer words lane by lane.
+SAMPLE_SUM_T loadSum(uint item) {
     SAMPLE_SUM_T s;
+    s.sum = sums[item].sum;
+    s.samples = sums[item].samples;
+    s.flags = sums[item].flags;
     s.low = s.high = VEC3(0);
-    if (!first) {
-        s.sum = sums[item].sum;
-        s.samples = sums[item].samples;
-        s.flags = sums[item].flags;
-        if (spread) {
-            s.low = sums[item].low;
-            s.high = sums[item].high;
-        }
+    if (SAMPLE_SPREAD) {
+        s.low = sums[item].low;
+        s.high = sums[item].high;
     }
-    addTo(s, colour, flags, first);
+    return s;
+}
+
+void storeSum(uint item, SAMPLE_SUM_T s) {
     sums[item].sum = s.sum;
     sums[item].samples = s.samples;
     sums[item].flags = s.flags;
-    if (spread) {
+    if (SAMPLE_SPREAD) {
         sums[item].low = s.low;
         sums[item].high = s.high;
     }
+}
+
+// Adds in the order the host dispatches the samples: the order of the CPU's loop. Returns the
+// sum as it now stands, so that the last sample's dispatch averages it without reading it back.
+SAMPLE_SUM_T addSample(uint item, VEC3 colour, uint flags) {
+    const bool first = hasFlag(RT_SAMPLE_FIRST);
+    SAMPLE_SUM_T s;
+    if (!first) s = loadSum(item);
+    addTo(s, colour, flags, first);
+    storeSum(item, s);
     return s;
 }
 
@@ -124,15 +134,16 @@ uvec2 tilePosition() {
 
 #if defined(RT_SAMPLE_LOOP)
 // The next cell of this invocation's samples, in the host's order, or false when they are
-// done. RT_SAMPLE_GRID: every cell of the pixel's grid, row by row. RT_SAMPLE_ADAPTIVE: a
-// refined pixel's levels (host/render/supersampling.h's adaptiveLevels): the centre, the rest of
-// the 3 x 3 grid, then, where those nine disagree, the rest of the 9 x 9 grid (every cell but
+// done. RT_SAMPLE_GRID: the gridSize x gridSize grid's cells firstCell to firstCell +
+// cellCount - 1, row by row (all of them, or a chunk the loop budget allows). RT_SAMPLE_ADAPTIVE:
+// a refined pixel's levels (host/render/supersampling.h's adaptiveLevels): the centre, the rest
+// of the 3 x 3 grid, then, where those nine disagree, the rest of the 9 x 9 grid (every cell but
 // the 3 x 3 cells' centres). `n` and `k` are the grid being walked and the index of its next
 // cell; `s` the samples so far.
 bool nextCell(SAMPLE_SUM_T s, inout uint n, inout uint k, out uvec2 cell) {
     const bool adaptive = hasFlag(RT_SAMPLE_ADAPTIVE);
     while (spend()) {
-        if (k == n * n) {
+        if (k == (adaptive ? n * n : push.firstCell + push.cellCount)) {
             if (!adaptive || n == 9u || (n == 3u && samplesAgree(s))) return false;
             n *= 3u;
             k = 0u;
@@ -144,13 +155,19 @@ bool nextCell(SAMPLE_SUM_T s, inout uint n, inout uint k, out uvec2 cell) {
     return false;
 }
 
-// RT_SAMPLE_LOOP: all of the item's samples (RT_SAMPLE_GRID or RT_SAMPLE_ADAPTIVE) in this one
+// RT_SAMPLE_LOOP: the item's samples (RT_SAMPLE_GRID or RT_SAMPLE_ADAPTIVE) in this one
 // invocation, summed as one dispatch a sample sums them; where the host chose it
-// (GpuRenderJob::sampleDispatch).
-uint traceSamples(uvec2 pixel, out uint samples) {
+// (GpuRenderJob::sampleDispatch). A grid's chunk after the first goes on from the item's sum,
+// and one before the last leaves its sum there (RT_SAMPLE_FIRST, RT_SAMPLE_LAST); `traced`:
+// the samples this invocation traced.
+void traceSamples(uint item, uvec2 pixel, out uint traced) {
     SAMPLE_SUM_T s;
-    s.samples = 0u;
-    uint n = hasFlag(RT_SAMPLE_ADAPTIVE) ? 1u : push.gridSize, k = 0u;
+    s.sum = s.low = s.high = VEC3(0);
+    s.samples = s.flags = 0u;
+    if (!hasFlag(RT_SAMPLE_FIRST)) s = loadSum(item);
+    const uint before = s.samples;
+    uint n = hasFlag(RT_SAMPLE_ADAPTIVE) ? 1u : push.gridSize;
+    uint k = hasFlag(RT_SAMPLE_ADAPTIVE) ? 0u : push.firstCell;
     uvec2 cell;
     while (nextCell(s, n, k, cell)) {
         uint flags;
@@ -158,8 +175,11 @@ uint traceSamples(uvec2 pixel, out uint samples) {
         addTo(s, colour, flags, s.samples == 0u);
     }
     if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;
-    samples = s.samples;
-    return averagePixel(s);
+    traced = s.samples - before;
+    if (hasFlag(RT_SAMPLE_LAST))
+        pixels[item] = averagePixel(s);
+    else
+        storeSum(item, s);
 }
 #endif
 
@@ -183,9 +203,9 @@ void main() {
     // A build of its own, not a flag: each kernel holds the method's code once (every inlined
     // copy costs lavapipe compile time), and the one-sample kernel has no sample loop.
 #if defined(RT_SAMPLE_LOOP)
-    uint samples;
-    pixels[item] = traceSamples(pixel, samples);
-    countSamples(samples);
+    uint traced;
+    traceSamples(item, pixel, traced);
+    countSamples(traced);
 #else
     uint flags;
     const VEC3 colour = traceSample(samplePosition(pixel, push.sampleX, push.sampleY, push.gridSize), flags);

@@ -32,6 +32,7 @@ add_executable(raytrace_tests
   reference_test.cpp
   render_memory_test.cpp
   sampling_test.cpp
+  settle_bound_test.cpp
   save_name_test.cpp
   scene_file_test.cpp
   seed_test.cpp

@@ -154,30 +154,38 @@ TEST(SamplingParity, SmallTilesAndListChunksGiveTheSameImage) {
 }
 
 // Every sample of a pixel in one invocation (RT_SAMPLE_GRID, the default where a device has no
-// loop limit), forced on here so that it runs on this lavapipe too, whose loop budget it spends
-// like any other loop: the very image and ray count of one dispatch a sample, and of the CPU,
-// for every method, also in tiles smaller than the image.
+// loop limit), or a grid's in chunks (the default where only some fit a loop budget), forced
+// here so that both run on this lavapipe too, whose loop budget they spend like any other loop:
+// the very image and ray count of one dispatch a sample, and of the CPU, for every method, also
+// in tiles smaller than the image.
 TEST(SamplingParity, SamplesInOneInvocationGiveTheSameImage) {
     const std::unique_ptr<Backend> inOne = makeBackend(
-        {.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 4000, .samplesInOneInvocation = true});
+        {.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 4000, .samplesPerInvocation = 1024});
+    // 16 samples in chunks of 3 (and a last of 1), 4 in two of 2; adaptive sampling one a dispatch.
+    const std::unique_ptr<Backend> inChunks = makeBackend(
+        {.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 4000, .samplesPerInvocation = 3});
     const std::unique_ptr<Backend> perDispatch = makeBackend(
-        {.kind = BackendKind::gpu, .validation = true, .samplesInOneInvocation = false});
+        {.kind = BackendKind::gpu, .validation = true, .samplesPerInvocation = 1});
     const Scene scene = randomScene({.seed = 11, .spheres = 16, .width = 97, .height = 61});
     for (const char* method : {"seed", "robust", "double", "auto"})
         for (const char* spp : {"4", "16", "adaptive"}) {
             const RenderSettings settings{.method = methodFromName(method), .sampling = samplingFromName(spp)};
-            RenderReport inOneReport, perDispatchReport, cpuReport;
+            RenderReport inOneReport, inChunksReport, perDispatchReport, cpuReport;
             const Image image = inOne->render(scene, settings, inOneReport);
             const std::string what = std::string(method) + ", spp " + spp;
             EXPECT_EQ(image, perDispatch->render(scene, settings, perDispatchReport)) << what;
+            EXPECT_EQ(image, inChunks->render(scene, settings, inChunksReport)) << what << ", in chunks";
             test::expectParity(image, test::cpu().render(scene, settings, cpuReport), what);
-            // A pixel whose 81 adaptive samples outrun this lavapipe's loop budget in one
-            // invocation is traced again on the CPU, and the rays the device spent count too.
-            if (inOneReport.pixelsOnCpu == perDispatchReport.pixelsOnCpu)
-                EXPECT_EQ(inOneReport.primaryRays, perDispatchReport.primaryRays) << what;
-            else
-                EXPECT_GT(inOneReport.primaryRays, perDispatchReport.primaryRays) << what;
+            // A pixel whose samples outrun this lavapipe's loop budget in one invocation is
+            // traced again on the CPU, and the rays the device spent count too.
+            for (const RenderReport* report : {&inOneReport, &inChunksReport}) {
+                if (report->pixelsOnCpu == perDispatchReport.pixelsOnCpu)
+                    EXPECT_EQ(report->primaryRays, perDispatchReport.primaryRays) << what;
+                else
+                    EXPECT_GT(report->primaryRays, perDispatchReport.primaryRays) << what;
+            }
             EXPECT_EQ(inOneReport.tally, cpuReport.tally) << what;
+            EXPECT_EQ(inChunksReport.tally, cpuReport.tally) << what;
         }
 }
 

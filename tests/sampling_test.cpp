@@ -171,32 +171,43 @@ TEST_P(Sampled, AHalfCoveredPixelConvergesToItsCoverage) {
 }
 
 // On a device with a loop limit (lavapipe of Mesa 22.3), a pixel's samples share one
-// invocation where the host's bound on the kernel's loops says they fit its budget; elsewhere
-// (and where they do not fit) it is one dispatch a sample. The bytes are the CPU's either way.
-TEST(SamplesInOneInvocation, WhereTheyFitTheLoopBudget) {
-    const Scene scene = wallWithDisc();  // 2 spheres, 1 light, no tree: 212 iterations a seed sample
-    const auto inOne = [](const RenderReport& report) {
-        return std::ranges::any_of(report.notes, [](const std::string& note) {
-            return note.starts_with("device: a pixel's") && note.ends_with("traced in one invocation");
-        });
+// invocation where the host's bound on the kernel's loops says they fit its budget, a grid's in
+// chunks where only some do; one dispatch a sample where no two fit. The bytes are the CPU's
+// either way, and no pixel runs out of its budget.
+TEST(SamplesInOneInvocation, AsManyAsFitTheLoopBudget) {
+    // The note that says how many fit, or "" where it is one dispatch a sample.
+    const auto fitNote = [](const RenderReport& report) {
+        for (const std::string& note : report.notes)
+            if (note.starts_with("device: ") && note.ends_with("traced in one invocation"))
+                return note;
+        return std::string();
     };
-    const auto renderBoth = [&](Method method, int n, RenderReport& gpuReport) {
+    const auto renderBoth = [&](const Scene& scene, Method method, int n) {
         const RenderSettings settings{.method = method, .sampling = {.gridSize = n}};
-        RenderReport cpuReport;
+        RenderReport gpuReport, cpuReport;
         EXPECT_EQ(test::gpu().render(scene, settings, gpuReport),
                   test::cpu().render(scene, settings, cpuReport)) << n << " x " << n;
         EXPECT_TRUE(gpuReport.pixelsOnCpu.empty()) << n << " x " << n;
+        return fitNote(gpuReport);
     };
-    for (int n : {2, 4}) {  // 4 and 16 samples: 848 and 3 392 of the 8 175 iterations
-        RenderReport report;
-        renderBoth(Method::seed, n, report);
-        EXPECT_EQ(inOne(report), test::gpuHasLoopLimit()) << n << " x " << n;
+    const Scene scene = wallWithDisc();  // 2 spheres, 1 light, no tree: 212 iterations a seed sample
+    if (!test::gpuHasLoopLimit()) {
+        EXPECT_EQ(renderBoth(scene, Method::seed, 8), "");  // no budget to fit: all in one, no note
+        return;
     }
-    RenderReport many, robust;
-    renderBoth(Method::seed, 8, many);  // 64 samples: 13 568, beyond the budget
-    EXPECT_FALSE(inOne(many));
-    renderBoth(Method::robust, 2, robust);  // the reference kernels' bound is maxBounces
-    EXPECT_FALSE(inOne(robust));
+    for (int n : {2, 4})  // 4 and 16 samples: 848 and 3 392 of the 8 175 iterations
+        EXPECT_TRUE(renderBoth(scene, Method::seed, n).starts_with("device: a pixel's "))
+            << n << " x " << n;
+    // 64 samples: 13 568 iterations, beyond the budget; 38 fit, so two dispatches of 32.
+    EXPECT_TRUE(renderBoth(scene, Method::seed, 8).starts_with("device: 38 of a pixel's 64 samples fit"));
+    // Neither material reflects: a reference trace settles after its first bounce (2 x 21
+    // iterations and 2 more a sample).
+    EXPECT_TRUE(renderBoth(scene, Method::robust, 4)
+                    .starts_with("device: a pixel's 16 samples fit its loop budget (at most 704 of "));
+    // A perfect mirror never settles: the reference kernels' bound is maxBounces, one a dispatch.
+    Scene mirror = scene;
+    mirror.materials[1].reflection = 1;
+    EXPECT_EQ(renderBoth(mirror, Method::robust, 2), "");
 }
 
 TEST_P(Sampled, AdaptiveCostsExactlyOneRayPerPixelWithoutEdges) {

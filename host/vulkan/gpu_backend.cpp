@@ -16,9 +16,10 @@ constexpr int defaultMaxTilePixels = 1 << 22;
 
 class GpuBackend final : public Backend {
 public:
-    GpuBackend(std::shared_ptr<Context> context, int maxTilePixels, std::optional<bool> sampleLoop)
+    GpuBackend(std::shared_ptr<Context> context, int maxTilePixels,
+               std::optional<int> samplesPerInvocation)
         : device_(std::move(context), maxTilePixels > 0 ? maxTilePixels : defaultMaxTilePixels,
-                  sampleLoop) {
+                  samplesPerInvocation) {
         device_.context.checkValidation();
     }
 
@@ -44,12 +45,12 @@ private:
 namespace vulkan {
 
 GpuDevice::GpuDevice(std::shared_ptr<Context> shared, int maxTilePixels_,
-                     std::optional<bool> samplesInOneInvocation_)
+                     std::optional<int> samplesPerInvocation_)
     : sharedContext(std::move(shared)),
       context(*sharedContext),
       quirks(probeQuirks(context)),
       maxTilePixels(maxTilePixels_),
-      samplesInOneInvocation(samplesInOneInvocation_),
+      samplesPerInvocation(samplesPerInvocation_),
       batch(context, std::size_t(maxTilePixels)),
       pipelineCache(context) {}
 
@@ -75,12 +76,12 @@ vulkan::ValidationLevel validationLevel(const BackendOptions& options) {
 std::unique_ptr<Backend> makeGpuBackend(const BackendOptions& options) {
     return makeGpuBackend(std::make_shared<Context>(ContextOptions{
                               .device = options.device, .validation = validationLevel(options)}),
-                          options.maxTilePixels, options.samplesInOneInvocation);
+                          options.maxTilePixels, options.samplesPerInvocation);
 }
 
 std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<Context> context, int maxTilePixels,
-                                        std::optional<bool> samplesInOneInvocation) {
-    return std::make_unique<GpuBackend>(std::move(context), maxTilePixels, samplesInOneInvocation);
+                                        std::optional<int> samplesPerInvocation) {
+    return std::make_unique<GpuBackend>(std::move(context), maxTilePixels, samplesPerInvocation);
 }
 
 }  // namespace rt

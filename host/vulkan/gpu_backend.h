@@ -22,6 +22,6 @@ vulkan::ValidationLevel validationLevel(const BackendOptions& options);
 // BackendOptions has it.
 std::unique_ptr<Backend> makeGpuBackend(std::shared_ptr<vulkan::Context> context,
                                         int maxTilePixels = 0,
-                                        std::optional<bool> samplesInOneInvocation = {});
+                                        std::optional<int> samplesPerInvocation = {});
 
 }  // namespace rt

@@ -23,19 +23,19 @@ namespace rt::vulkan {
 class GpuDevice {
 public:
     GpuDevice(std::shared_ptr<Context> context, int maxTilePixels,
-              std::optional<bool> samplesInOneInvocation);
+              std::optional<int> samplesPerInvocation);
 
     std::shared_ptr<Context> sharedContext;  // first: it outlives everything made from it
     Context& context;
     DeviceQuirks quirks;
     int maxTilePixels;
-    // Forced on or off (host/render/backend.h); unset, GpuRenderJob::sampleDispatch decides.
-    std::optional<bool> samplesInOneInvocation;
+    // Forced (host/render/backend.h); unset, GpuRenderJob::sampleDispatch decides.
+    std::optional<int> samplesPerInvocation;
     DispatchBatch batch;
     PipelineCache pipelineCache;
 
     // The pipeline of a variant's kernel for a scene's counts, compiled on first use (its time
-    // goes to report.pipelineMs). sampleLoop: the kernel that traces all of an item's samples
+    // goes to report.pipelineMs). sampleLoop: the kernel that traces several of an item's samples
     // in one invocation (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE), not one.
     template <class Row>
     const TracePipeline& pipelineFor(KernelConstants constants, bool sampleLoop,

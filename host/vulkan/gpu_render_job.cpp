@@ -7,6 +7,7 @@
 #include "render/method_report.h"
 #include "render/plan_run.h"
 #include "render/tiles.h"
+#include "scene/settle_bound.h"
 #include "vulkan/fallback_policy.h"
 #include "vulkan/workgroup_order.h"
 
@@ -138,7 +139,8 @@ private:
 
     template <class Row>
     gpu::PushConstants pushConstants(const Tile& tile, const SampleCell& cell,
-                                     std::uint32_t sampleFlags) const {
+                                     std::uint32_t sampleFlags, std::uint32_t firstCell = 0,
+                                     std::uint32_t cellCount = 0) const {
         const auto& buffers = job_.prepared.buffers<Row::variant>();
         // The plan traces its first variant's uncertain pixels again: their traces may end there.
         const MethodPlan& plan = planOf(job_.prepared.method);
@@ -160,6 +162,8 @@ private:
             .sampleFlags = sampleFlags,
             .threshold = sampling_.threshold,
             .workgroupStride = workgroupStride(tile.width, tile.height, device_.quirks.hostCpu),
+            .firstCell = firstCell,
+            .cellCount = cellCount,
         };
     }
 
@@ -173,7 +177,8 @@ private:
     // spheres once, and each of its loops fails one check more: nodes + spheres + 3 leaves + 2
     // (without a tree: one "leaf" of every sphere). A bounce is one closest-hit query, a shadow
     // query a light, the light loop and settled()'s three channels; seed follows at most 10
-    // bounces (the tutorial's), the reference kernels maxBounces. nextCell adds one a sample.
+    // bounces (the tutorial's), the reference kernels at most bouncesToSettle's (at most
+    // maxBounces). nextCell adds one a sample.
     template <class Row>
     std::uint64_t loopIterationsPerSample() const {
         const auto& buffers = job_.prepared.buffers<Row::variant>();
@@ -182,49 +187,62 @@ private:
         const std::uint64_t query = nodes + buffers.spheres.size() + 3 * leaves + 2;
         const std::uint64_t bounce = query * (1 + lights) + (lights + 1) + 4 + 1;
         const std::uint64_t bounces =
-            Row::variant == Variant::seed ? RT_SEED_LEVELS : buffers.maxBounces + 1;
+            Row::variant == Variant::seed ? RT_SEED_LEVELS : bouncesToSettle(buffers) + 1;
         return bounces * bounce + 2;
     }
 
     // How the dispatches trace an item's samples (`levels`). Where loops run to their end, or
-    // where all of an item's samples fit the device's loop budget, one dispatch traces all of
-    // them in order (`inOne`: RT_SAMPLE_GRID for a whole grid, RT_SAMPLE_ADAPTIVE for adaptive
-    // sampling's levels), on items fewer by the samples, so that a dispatch does no more work
-    // than one of a sample each (a display driver's watchdog). Elsewhere one dispatch a sample,
-    // with running sums where there are several.
+    // where an item's samples fit the device's loop budget, one dispatch traces all of them in
+    // order (`inOne`: RT_SAMPLE_GRID for a whole grid, RT_SAMPLE_ADAPTIVE for adaptive
+    // sampling's levels); where only some of a grid's fit, one dispatch a chunk of them (`chunk`
+    // cells), with running sums between. Either on items fewer by the chunk, so that a dispatch
+    // does no more work than one of a sample each (a display driver's watchdog). Elsewhere one
+    // dispatch a sample, with running sums where there are several.
     struct SampleDispatch {
         std::uint32_t inOne = 0;
+        std::uint32_t chunk = 1;  // RT_SAMPLE_GRID: the grid's cells one invocation traces
         bool sums = false;
         int items = 0;  // at most, in one dispatch
     };
     template <class Row>
     SampleDispatch sampleDispatch(const SampleLevels& levels) {
         const std::size_t samples = samplesIn(levels);
-        std::uint32_t inOne = 0;
-        if (samples > 1 && levels == adaptiveLevels())
-            inOne = RT_SAMPLE_ADAPTIVE;
-        else if (samples > 1 && levels.size() == 1 &&
-                 levels.front() == gridSamples(int(levels.front().front().n)))
-            inOne = RT_SAMPLE_GRID;
-        const std::optional<bool> forced = device_.samplesInOneInvocation;
-        if (inOne && !(forced ? *forced : samplesFitLoopBudget<Row>(samples))) inOne = 0;
-        if (inOne) return {inOne, false, std::max(1, maxItems(false) / int(samples))};
-        return {0, samples > 1, maxItems(samples > 1)};
+        if (samples < 2) return {0, 1, false, maxItems(false)};
+        const std::size_t fit = samplesThatFit<Row>(samples);
+        if (levels == adaptiveLevels() && fit >= samples)
+            return {RT_SAMPLE_ADAPTIVE, std::uint32_t(samples), false,
+                    std::max(1, maxItems(false) / int(samples))};
+        const bool grid =
+            levels.size() == 1 && levels.front() == gridSamples(int(levels.front().front().n));
+        if (grid && fit >= 2) {
+            // As many dispatches as the budget needs, their chunks as even as they can be.
+            const std::size_t dispatches = (samples + fit - 1) / fit;
+            const std::size_t chunk = (samples + dispatches - 1) / dispatches;
+            const bool sums = dispatches > 1;
+            return {RT_SAMPLE_GRID, std::uint32_t(chunk), sums, std::max(1, maxItems(sums) / int(chunk))};
+        }
+        return {0, 1, true, maxItems(true)};
     }
 
-    // Whether an item's `samples` may share one invocation without being cut short: always
-    // where loops run to their end, else where they fit the loop budget (which a note says).
+    // How many of an item's `samples` may share one invocation without being cut short: all
+    // where loops run to their end, else as many as fit the loop budget by the kernel's bound
+    // (which a note says); or as the options force it (host/render/backend.h).
     template <class Row>
-    bool samplesFitLoopBudget(std::size_t samples) {
-        if (!device_.quirks.loopLimit) return true;
-        const std::uint64_t needs = samples * loopIterationsPerSample<Row>();
-        if (needs > device_.quirks.loopBudget()) return false;
-        const std::string note = "device: a pixel's " + std::to_string(samples) +
-                                 " samples fit its loop budget (at most " + std::to_string(needs) +
-                                 " of " + std::to_string(device_.quirks.loopBudget()) +
-                                 " iterations): traced in one invocation";
+    std::size_t samplesThatFit(std::size_t samples) {
+        if (device_.samplesPerInvocation)
+            return std::min(samples, std::size_t(std::max(1, *device_.samplesPerInvocation)));
+        if (!device_.quirks.loopLimit) return samples;
+        const std::uint64_t each = loopIterationsPerSample<Row>();
+        const std::uint64_t budget = device_.quirks.loopBudget();
+        const auto fit = std::size_t(std::min<std::uint64_t>(samples, budget / each));
+        if (fit < 2) return fit;
+        const std::string note =
+            "device: " + (fit == samples ? "a pixel's " : std::to_string(fit) + " of a pixel's ") +
+            std::to_string(samples) + " samples fit its loop budget (at most " +
+            std::to_string(fit * each) + " of " + std::to_string(budget) +
+            " iterations): traced in one invocation";
         if (std::ranges::find(report_.notes, note) == report_.notes.end()) report_.notes.push_back(note);
-        return true;
+        return fit;
     }
 
     // Sorts one traced pixel: into the image and its flags, or into the leftovers.
@@ -255,7 +273,27 @@ private:
         return list;
     }
 
-    // Traces the whole image tile by tile, one dispatch a sample of the (one) level.
+    // The dispatches of a tile whose items trace their samples in the kernel's own loop
+    // (how.inOne): a grid's chunks in turn, the first starting each item's sum and the last
+    // writing its average; adaptive sampling's levels in one.
+    template <class Row>
+    void addSampleLoops(const TracePipeline& pipeline, DeviceScene& deviceScene, const Tile& tile,
+                        const SampleLevels& levels, const SampleDispatch& how,
+                        std::uint32_t listFlag) {
+        const auto samples = std::uint32_t(samplesIn(levels));
+        const SampleCell grid{0, 0, levels.back().front().n};
+        for (std::uint32_t first = 0; first < samples; first += how.chunk) {
+            const std::uint32_t count = std::min(how.chunk, samples - first);
+            const std::uint32_t sampleFlags = how.inOne | listFlag |
+                                              (first == 0 ? RT_SAMPLE_FIRST : 0u) |
+                                              (first + count == samples ? RT_SAMPLE_LAST : 0u);
+            device_.batch.add(pipeline, deviceScene,
+                              pushConstants<Row>(tile, grid, sampleFlags, first, count), report_);
+        }
+    }
+
+    // Traces the whole image tile by tile: one dispatch a sample of the (one) level, or of a
+    // chunk of them (sampleDispatch).
     template <class Row>
     void renderTiles(const SampleLevels& levels, Leftovers& left) {
         const auto& buffers = job_.prepared.buffers<Row::variant>();
@@ -271,9 +309,7 @@ private:
                                 std::size_t(tileWidth) * std::size_t(tileHeight), how.sums, false);
         for (Tile tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
             tile.y += job_.rows.first;  // the kernel draws pixels of the whole image
-            if (grid)
-                device_.batch.add(pipeline, deviceScene,
-                                  pushConstants<Row>(tile, {0, 0, cells.front().n}, how.inOne), report_);
+            if (grid) addSampleLoops<Row>(pipeline, deviceScene, tile, levels, how, 0u);
             for (std::size_t k = 0; k < cells.size() && !grid; ++k) {
                 const std::uint32_t sampleFlags = (k == 0 ? RT_SAMPLE_FIRST : 0u) |
                                                   (k + 1 == cells.size() ? RT_SAMPLE_LAST : 0u);
@@ -314,10 +350,7 @@ private:
                       entries.end(), RT_NO_PIXEL);
             deviceScene.pixelList.upload(std::span<const std::uint32_t>(entries));
             if (how.inOne)
-                device_.batch.add(pipeline, deviceScene,
-                                  pushConstants<Row>(rows, {0, 0, levels.back().front().n},
-                                                     RT_SAMPLE_LIST | how.inOne),
-                                  report_);
+                addSampleLoops<Row>(pipeline, deviceScene, rows, levels, how, RT_SAMPLE_LIST);
             for (std::size_t level = 0; level < levels.size() && !how.inOne; ++level)
                 for (std::size_t k = 0; k < levels[level].size(); ++k) {
                     // One level: its last sample writes the pixel. Several: the last only where
