@@ -152,7 +152,7 @@ public:
             }
             for (const MethodInfo& method : allMethods()) add(group, index, peer, method.method, {}, false);
             if (group == std::string(groupSpheres))
-                for (const Accel accel : {Accel::none, Accel::bvh})
+                for (const Accel accel : {Accel::none, Accel::bvh, Accel::cells})
                     add(group, index, peer, Method::automatic, {}, false, accel);
         }
     }

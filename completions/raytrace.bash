@@ -8,7 +8,7 @@ _raytrace() {
     case $prev in
         --backend) COMPREPLY=($(compgen -W 'gpu cpu' -- "$cur")); return ;;
         --method) COMPREPLY=($(compgen -W 'auto seed robust double' -- "$cur")); return ;;
-        --accel) COMPREPLY=($(compgen -W 'auto none bvh' -- "$cur")); return ;;
+        --accel) COMPREPLY=($(compgen -W 'auto none bvh cells' -- "$cur")); return ;;
         --format) COMPREPLY=($(compgen -W 'tga png' -- "$cur")); return ;;
         --spp) COMPREPLY=($(compgen -W '1 adaptive 4 9 16 64 256 1024' -- "$cur")); return ;;
         --stats-json) _filedir json; return ;;

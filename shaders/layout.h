@@ -50,6 +50,7 @@ RT_SHARED uvec2 tileCell(uint index) {
 #define RT_NO_PIXEL 0xFFFFFFFFu  // a pixel list entry that stands for nothing (packPosition below)
 #define RT_BINDING_COUNTERS 6
 #define RT_BINDING_SUMS 7
+#define RT_BINDING_CELLS 8       // primary rays' candidate lists, when the scene has them
 #define RT_BINDING_PROBE_COUNTS 0  // shaders/probe_loop_limit.comp: its one buffer
 
 // Specialisation constants: the counts are constants of the compiled kernel, so its loops have
@@ -59,6 +60,11 @@ RT_SHARED uvec2 tileCell(uint index) {
 #define RT_SPEC_LIGHT_COUNT 1
 #define RT_SPEC_NODE_COUNT 2
 #define RT_SPEC_SAMPLE_SPREAD 3  // the sums keep low and high: adaptive sampling's kernel
+#define RT_SPEC_CELL_COLUMNS 4   // primary rays' cells across and down the image: 0 for none
+#define RT_SPEC_CELL_ROWS 5
+
+// A cell of the primary rays' lists is this many pixels a side (host/accel/primary_cells.h).
+#define RT_CELL_SIZE 8
 
 // What a dispatch does with its sample (PushConstants::sampleFlags).
 #define RT_SAMPLE_FIRST 1u      // the item's first sample (or chunk of them): its sum starts here
@@ -159,6 +165,16 @@ RT_STRUCT64(GpuLightF64) {
 };
 #endif
 
+// Primary rays' candidate lists (host/accel/primary_cells.h), one texel (RG32F) an entry: the
+// first columns x rows + 1 entries are the table, entry c's `sphere` where cell c's list
+// starts (and entry c + 1's where it ends); then the lists, each the spheres whose box covers
+// the cell, by the near z of their box (the start plane's frame), nearest first. 8 bytes, not
+// 16: a texel buffer's elements are packed.
+struct GpuCellEntry {
+    uint sphere;
+    float nearZ;
+};
+
 // A BVH node, in the depth-first order of host/accel/bvh.h. Its box is grown beyond its spheres
 // by what rounding can move their hits (host/scene/acceleration.cpp), so no sphere a brute-force
 // loop would find is ever culled. An inner node's first child is the next node; `skip` is the
@@ -246,6 +262,7 @@ static_assert(sizeof(GpuSphere) == 32 && offsetof(GpuSphere, radius) == 12 &&
               offsetof(GpuSphere, materialId) == 16 && offsetof(GpuSphere, order) == 20);
 static_assert(sizeof(GpuNode) == 32 && offsetof(GpuNode, skip) == 12 &&
               offsetof(GpuNode, hi) == 16 && offsetof(GpuNode, leaf) == 28);
+static_assert(sizeof(GpuCellEntry) == 8 && offsetof(GpuCellEntry, nearZ) == 4);
 static_assert(sizeof(GpuMaterial) == 16 && offsetof(GpuMaterial, reflection) == 12);
 static_assert(sizeof(GpuLight) == 32 && offsetof(GpuLight, intensity) == 16);
 static_assert(sizeof(GpuSphereF64) == 64 && offsetof(GpuSphereF64, radius) == 24 &&

@@ -169,12 +169,13 @@ BoxGrowth rayGrowth(RayR ray, bool uncertain) {
 }
 
 // The nearest sphere at t > 0, and whether another could be nearer within the margins. A
+// primary ray walks its cell's list where the scene has them, nearest box first. A
 // sphere whose every exact root lies beyond the least reach of the hits so far cannot be
 // nearer (or, if that hit is not the nearest, the doubt is raised by it), so the walk stops
 // there; every sphere it passes by has its roots beyond, so the doubt is the same in any order.
 // (Out parameters, not a return value: glslang 12 crashes tracing `precise` back through it.)
-void closestHit(RayR ray, int leaving, bool leavingInside, bool uncertain, out HitR hit,
-                out bool doubt) {
+void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool uncertain,
+                out HitR hit, out bool doubt) {
     doubt = false;
     hit = HitR(-1, REAL(0), REAL(0), false, REAL(0), REAL(0));
     uint hitOrder = 0u;
@@ -184,8 +185,11 @@ void closestHit(RayR ray, int leaving, bool leavingInside, bool uncertain, out H
     const float margin = widestMargin(growth);
     const vec3 origin = vec3(ray.origin), inverseDir = walkInverse(vec3(ray.dir));
     float far = RT_FLOAT_MAX;
-    uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, origin, inverseDir, -margin, far, growth, first, count)) {
+    const bool cells = primary && CELL_COLUMNS != 0u;
+    uint node = 0u, end = 0u, first, count;
+    if (cells) cellList(origin, node, end);
+    while (spend() &&
+           nextSpheres(cells, node, end, origin, inverseDir, -margin, far, growth, first, count)) {
         for (uint k = first; spend() && k < first + count; ++k)
             considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, hit, hitOrder,
                         nearestOther, doubt);
@@ -298,7 +302,7 @@ VEC3 traceReference(vec2 position, out uint flags) {
     for (bounce = 0u; spend() && bounce < push.maxBounces; ++bounce) {
         HitR hit;
         bool doubt;
-        closestHit(ray, leaving, leavingInside, uncertain, hit, doubt);
+        closestHit(ray, bounce == 0u, leaving, leavingInside, uncertain, hit, doubt);
         // Another hit would change at most what this path still carries.
         if (doubt && coef * maxChannel(VEC3(push.remainingBound)) * REAL(255) >= REAL(1))
             uncertain = true;

@@ -1,14 +1,17 @@
 // The scene as the host prepared it (host/scene/prepare.h), in the kernel's precision
 // (shaders/real.glsl), and what the kernel reads and writes as it samples. Spheres, materials,
-// lights and BVH nodes come through uniform texel buffers that hold shaders/layout.h's structs
-// byte for byte; the functions below read one struct back from its texels. The counts, and
-// whether the sums keep a spread, are specialisation constants.
+// lights, BVH nodes and primary rays' cells come through uniform texel buffers that hold
+// shaders/layout.h's structs byte for byte; the functions below read one struct back from its
+// texels. The counts, and whether the sums keep a spread, are specialisation constants.
 #ifndef RT_SCENE_BUFFERS_GLSL
 #define RT_SCENE_BUFFERS_GLSL
 
 layout(constant_id = RT_SPEC_SPHERE_COUNT) const uint SPHERE_COUNT = 1u;
 layout(constant_id = RT_SPEC_LIGHT_COUNT) const uint LIGHT_COUNT = 1u;
 layout(constant_id = RT_SPEC_NODE_COUNT) const uint NODE_COUNT = 0u;
+// Primary rays' cells across and down the image (host/accel/primary_cells.h): 0 for none.
+layout(constant_id = RT_SPEC_CELL_COLUMNS) const uint CELL_COLUMNS = 0u;
+layout(constant_id = RT_SPEC_CELL_ROWS) const uint CELL_ROWS = 0u;
 // Whether the sums keep their samples' spread (adaptive sampling asks whether they agree): a
 // constant, so that a fixed grid's kernel has no code for it (lavapipe 22.3 runs both sides of
 // every branch).
@@ -20,6 +23,7 @@ layout(std430, binding = RT_BINDING_COUNTERS) buffer Counters { GpuCounters coun
 layout(std430, binding = RT_BINDING_SUMS) buffer Sums { SAMPLE_SUM_T sums[]; };
 layout(push_constant) uniform Push { PushConstants push; };
 layout(binding = RT_BINDING_NODES) uniform textureBuffer nodeTexels;
+layout(binding = RT_BINDING_CELLS) uniform textureBuffer cellTexels;
 
 #ifdef RT_FLOAT64
 layout(binding = RT_BINDING_SPHERES) uniform utextureBuffer sphereTexels;
@@ -70,6 +74,11 @@ GpuLight lightAt(uint i) {
                     texelFetch(lightTexels, int(2u * i + 1u)).rgb, 0.0);
 }
 #endif
+
+GpuCellEntry cellAt(uint i) {
+    const vec2 entry = texelFetch(cellTexels, int(i)).xy;
+    return GpuCellEntry(floatBitsToUint(entry.x), entry.y);
+}
 
 GpuNode nodeAt(uint i) {
     const vec4 lo = texelFetch(nodeTexels, int(2u * i));

@@ -42,13 +42,17 @@ bool hitSphere(Ray r, GpuSphere s, inout float t) {
 
 // The sphere that lowers t the most; -1 when none is hit before t. (Out parameters: glslang 12
 // crashes tracing `precise` back through a return value here.) As the tutorial's loop in
-// file order, an equal hit goes to the sphere first in the file.
-void closestSphere(Ray r, inout float t, out int closest) {
+// file order, an equal hit goes to the sphere first in the file. A primary ray walks its cell's
+// list where the scene has them.
+void closestSphere(Ray r, bool primary, inout float t, out int closest) {
     closest = -1;
     uint closestOrder = 0u;
     const vec3 inverseDir = walkInverse(r.dir);
-    uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, r.start, inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count)) {
+    const bool cells = primary && CELL_COLUMNS != 0u;
+    uint node = 0u, end = 0u, first, count;
+    if (cells) cellList(r.start, node, end);
+    while (spend() && nextSpheres(cells, node, end, r.start, inverseDir, RT_SEED_EPSILON, t,
+                                  noGrowth(), first, count)) {
         for (uint k = first; spend() && k < first + count; ++k) {
             const GpuSphere s = sphereAt(k);
             float root;
@@ -80,7 +84,7 @@ vec3 traceSeed(vec2 pixel) {
     do {
         precise float t = RT_SEED_FAR;
         int currentSphere;
-        closestSphere(viewRay, t, currentSphere);
+        closestSphere(viewRay, level == 0, t, currentSphere);
         if (currentSphere == -1) break;
 
         precise vec3 newStart = viewRay.start + t * viewRay.dir;

@@ -1,5 +1,6 @@
 // Which spheres a ray must be tested against: all of them without a BVH, otherwise the leaves
-// whose (grown) boxes its span meets, walked through the skip pointers with no stack. The CPU
+// whose (grown) boxes its span meets, walked through the skip pointers with no stack; for a
+// primary ray, where the scene has them, its cell's list instead. The CPU
 // twin is host/cpu/traversal.h. The order leaves come in differs from the file's, so every
 // caller breaks ties by the sphere's `order`, never by when it came.
 #ifndef RT_TRAVERSAL_GLSL
@@ -86,6 +87,41 @@ bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float hi
     first = 0u;
     count = 0u;
     return false;
+}
+
+// Primary rays' candidate lists (host/accel/primary_cells.h): the entries [entry, end) of the
+// list of the cell that holds the ray's (x, y).
+void cellList(vec3 origin, out uint entry, out uint end) {
+    const vec2 cell = floor((origin.xy + vec2(0.5)) / float(RT_CELL_SIZE));
+    const uint x = uint(clamp(cell.x, 0.0, float(CELL_COLUMNS - 1u)));
+    const uint y = uint(clamp(cell.y, 0.0, float(CELL_ROWS - 1u)));
+    const uint c = y * CELL_COLUMNS + x;
+    entry = cellAt(c).sphere;
+    end = cellAt(c + 1u).sphere;
+}
+
+// The next sphere of a cell's list (as a leaf of one) whose box, grown by `margin`, starts no
+// farther than `high` along a ray that runs along +z; false when none is left: the list holds
+// the nearest box first, so every later box starts beyond too. As nextLeaf's box test along z.
+bool nextCandidate(inout uint entry, uint end, float originZ, float margin, float high,
+                   out uint first, out uint count) {
+    first = 0u;
+    count = 0u;
+    if (entry >= end) return false;
+    const GpuCellEntry e = cellAt(entry);
+    if (e.nearZ - margin - originZ > high) return false;
+    first = e.sphere;
+    count = 1u;
+    ++entry;
+    return true;
+}
+
+// What a closest-hit query walks: a primary ray its cell's list where the scene has lists
+// (`cells`, with cellList's `end`), any other ray the tree (nextLeaf).
+bool nextSpheres(bool cells, inout uint node, uint end, vec3 origin, vec3 inverseDir, float low,
+                 float high, BoxGrowth growth, out uint first, out uint count) {
+    if (cells) return nextCandidate(node, end, origin.z, widestMargin(growth), high, first, count);
+    return nextLeaf(node, origin, inverseDir, low, high, growth, first, count);
 }
 
 #endif

@@ -27,6 +27,7 @@ add_executable(raytrace_tests
   pixel_run_test.cpp
   plot_test.cpp
   prepare_test.cpp
+  primary_cells_test.cpp
   preview_state_test.cpp
   preview_test.cpp
   reference_test.cpp

@@ -37,20 +37,28 @@ TEST_P(SameWithAndWithoutBvh, EveryMethodOnBothBackends) {
     const Scene scene = sceneFor(GetParam());
     for (const Method method : {Method::seed, Method::robust, Method::float64, Method::automatic}) {
         const std::string name(methodInfo(method).name);
-        RenderReport report, bruteReport, bvhReport;
+        RenderReport report, bruteReport, bvhReport, cellsReport;
         const Image brute =
             test::cpu().render(scene, {.method = method, .accel = Accel::none}, bruteReport);
         const Image cpuBvh =
             test::cpu().render(scene, {.method = method, .accel = Accel::bvh}, bvhReport);
+        const Image cpuCells =
+            test::cpu().render(scene, {.method = method, .accel = Accel::cells}, cellsReport);
         const Image gpuBvh = test::gpu().render(scene, {.method = method, .accel = Accel::bvh}, report);
+        const Image gpuCells =
+            test::gpu().render(scene, {.method = method, .accel = Accel::cells}, report);
         const Image gpuBrute =
             test::gpu().render(scene, {.method = method, .accel = Accel::none}, report);
         EXPECT_EQ(cpuBvh, brute) << name << ": the CPU's BVH changed the image";
+        EXPECT_EQ(cpuCells, brute) << name << ": the CPU's primary cells changed the image";
         // The walk's boxes grow only as far as each one's own reach needs, yet every pixel's
-        // doubt is the same as when every sphere is tested.
+        // doubt is the same as when every sphere is tested; so with primary rays' lists.
         EXPECT_EQ(bvhReport.tally.uncertain, bruteReport.tally.uncertain) << name;
         EXPECT_EQ(bvhReport.tally.traced64, bruteReport.tally.traced64) << name;
+        EXPECT_EQ(cellsReport.tally.uncertain, bruteReport.tally.uncertain) << name;
+        EXPECT_EQ(cellsReport.tally.traced64, bruteReport.tally.traced64) << name;
         test::expectParity(gpuBvh, cpuBvh, name + " with a BVH");
+        test::expectParity(gpuCells, cpuCells, name + " with primary cells");
         test::expectParity(gpuBrute, brute, name + " without");
     }
 }
@@ -79,9 +87,15 @@ TEST(Acceleration, StatsSayWhichAndWhy) {
               "accel: none, every ray tests all 3 spheres (auto: a BVH pays from 8 spheres on)");
     EXPECT_TRUE(describeAcceleration(prepareSeed(few, Accel::bvh), Accel::bvh).starts_with("accel: bvh of "));
     EXPECT_TRUE(describeAcceleration(prepareSeed(few, Accel::bvh), Accel::bvh).ends_with(" over 3 spheres (--accel bvh)"));
-    EXPECT_TRUE(describeAcceleration(prepareSeed(many), Accel::automatic).ends_with(" over 64 spheres (auto: 8 spheres or more)"));
+    const std::string automatic = describeAcceleration(prepareSeed(many), Accel::automatic);
+    EXPECT_NE(automatic.find(" over 64 spheres (auto: 8 spheres or more)"), std::string::npos);
     EXPECT_EQ(describeAcceleration(prepareSeed(many, Accel::none), Accel::none),
               "accel: none, every ray tests all 64 spheres (--accel none)");
+    // From the crossover on, primary rays walk an 8 x 8 image's one cell (its list: every
+    // sphere whose box covers the image); with --accel bvh they walk the tree.
+    EXPECT_NE(automatic.find("; primary rays by lists over 1 x 1 cells, "), std::string::npos);
+    EXPECT_EQ(describeAcceleration(prepareSeed(many, Accel::bvh), Accel::bvh).find("primary"),
+              std::string::npos);
 }
 
 TEST(Acceleration, TheTreeKeepsEverySphereAndItsFileOrder) {

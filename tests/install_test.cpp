@@ -66,7 +66,7 @@ TEST(Install, TheBashCompletionCompletesOptionValuesAndImageNames) {
     const auto result = test::runProgram("/bin/bash", {"-c", script});
     ASSERT_EQ(result.exitCode, 0) << result.err;
     EXPECT_EQ(lines(result.out),
-              (std::vector<std::string>{"gpu cpu", "auto none bvh", "c.txt", "a.png b.tga"}))
+              (std::vector<std::string>{"gpu cpu", "auto none bvh cells", "c.txt", "a.png b.tga"}))
         << result.out;
 }
 

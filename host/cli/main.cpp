@@ -235,13 +235,15 @@ int main(int argc, char** argv) {
     app.add_option("--method", options.method, "how to trace (default auto)")
         ->option_text(methodNames());
     const std::map<std::string, Accel> accels{
-        {"auto", Accel::automatic}, {"none", Accel::none}, {"bvh", Accel::bvh}};
+        {"auto", Accel::automatic}, {"none", Accel::none}, {"bvh", Accel::bvh},
+        {"cells", Accel::cells}};
     app.add_option("--accel", options.accel,
-                   "auto (a BVH from " + std::to_string(bvhCrossover) +
-                       " spheres on, the default), none (test every sphere) or bvh; the image "
-                       "is the same")
+                   "auto (a BVH and primary rays' cells from " + std::to_string(bvhCrossover) +
+                       " spheres on, the default), none (test every sphere), bvh (a BVH for every "
+                       "ray) or cells (a BVH, and candidate lists for primary rays); the image is "
+                       "the same")
         ->transform(CLI::CheckedTransformer(accels))
-        ->option_text("auto|none|bvh");
+        ->option_text("auto|none|bvh|cells");
     app.add_option("--spp", options.spp,
                    "samples per pixel: a square (1, 4, 16 ... 1024) on a stratified grid, or "
                    "adaptive (default 1)")

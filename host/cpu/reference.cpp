@@ -109,7 +109,7 @@ BoxGrowth Reference<Real>::rayGrowth(const Buffers& scene, const RayR& ray, bool
 }
 
 template <class Real>
-void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, int leaving,
+void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool primary, int leaving,
                                  bool leavingInside, bool uncertain, HitR& hit, bool& doubt) {
     doubt = false;
     hit = HitR{};
@@ -120,9 +120,11 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, int leav
     const float margin = widestMargin(growth);
     const glm::vec3 origin(ray.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(ray.dir));
     float far = RT_FLOAT_MAX;
-    std::uint32_t node = 0, first, count;
-    while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
-                    -margin, far, growth, first, count)) {
+    const bool cells = primary && scene.cellColumns != 0;
+    std::uint32_t node = 0, end = 0, first, count;
+    if (cells) cellList(scene, origin, node, end);
+    while (nextSpheres(scene, cells, node, end, origin, inverseDir, -margin, far, growth, first,
+                       count)) {
         for (std::uint32_t k = first; k < first + count; ++k)
             considerHit(scene, ray, int(k), scene.spheres[k], leaving, leavingInside, hit,
                         hitOrder, nearestOther, doubt);
@@ -231,7 +233,7 @@ auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position,
     for (bounce = 0; bounce < scene.maxBounces; ++bounce) {
         HitR hit;
         bool doubt;
-        closestHit(scene, ray, leaving, leavingInside, uncertain, hit, doubt);
+        closestHit(scene, ray, bounce == 0, leaving, leavingInside, uncertain, hit, doubt);
         if (doubt && coef * maxChannel(Vec3(scene.remainingBound)) * Real(255) >= Real(1))
             uncertain = true;
         if (hit.sphere < 0 || (uncertain && untilUncertain)) break;

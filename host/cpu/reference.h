@@ -66,8 +66,8 @@ struct Reference {
                             int leaving, bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
                             Real& nearestOther, bool& doubt);
     static BoxGrowth rayGrowth(const Buffers& scene, const RayR& ray, bool uncertain);
-    static void closestHit(const Buffers& scene, const RayR& ray, int leaving, bool leavingInside,
-                           bool uncertain, HitR& hit, bool& doubt);
+    static void closestHit(const Buffers& scene, const RayR& ray, bool primary, int leaving,
+                           bool leavingInside, bool uncertain, HitR& hit, bool& doubt);
     static bool occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
                          Real distanceError, int leaving, bool uncertain, bool& doubt);
     static Real maxChannel(Vec3 c);

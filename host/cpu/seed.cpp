@@ -30,13 +30,15 @@ bool hitSphere(const Ray& r, const gpu::GpuSphere& s, float& t) {
     return true;
 }
 
-void closestSphere(const SceneBuffers& scene, const Ray& r, float& t, int& closest) {
+void closestSphere(const SceneBuffers& scene, const Ray& r, bool primary, float& t, int& closest) {
     closest = -1;
     std::uint32_t closestOrder = 0;
     const glm::vec3 inverseDir = walkInverse(scene.nodes, r.dir);
-    std::uint32_t node = 0, first, count;
-    while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, r.start, inverseDir,
-                    RT_SEED_EPSILON, t, noGrowth(), first, count)) {
+    const bool cells = primary && scene.cellColumns != 0;
+    std::uint32_t node = 0, end = 0, first, count;
+    if (cells) cellList(scene, r.start, node, end);
+    while (nextSpheres(scene, cells, node, end, r.start, inverseDir, RT_SEED_EPSILON, t, noGrowth(),
+                       first, count)) {
         for (std::uint32_t k = first; k < first + count; ++k) {
             const gpu::GpuSphere& s = scene.spheres[k];
             float root;
@@ -68,7 +70,7 @@ bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t) {
     do {
         float t = RT_SEED_FAR;
         int currentSphere;
-        closestSphere(scene, viewRay, t, currentSphere);
+        closestSphere(scene, viewRay, level == 0, t, currentSphere);
         if (currentSphere == -1) break;
 
         const glm::vec3 newStart = viewRay.start + t * viewRay.dir;

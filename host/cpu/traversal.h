@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 
@@ -75,6 +76,43 @@ inline bool nextLeaf(std::span<const gpu::GpuNode> nodes, std::uint32_t sphereCo
     }
     first = count = 0;
     return false;
+}
+
+// Primary rays' candidate lists (host/accel/primary_cells.h): the entries [entry, end) of the
+// list of the cell that holds the ray's (x, y).
+template <class Buffers>
+void cellList(const Buffers& scene, glm::vec3 origin, std::uint32_t& entry, std::uint32_t& end) {
+    const float cellX = std::floor((origin.x + 0.5f) / float(RT_CELL_SIZE));
+    const float cellY = std::floor((origin.y + 0.5f) / float(RT_CELL_SIZE));
+    const auto x = std::uint32_t(std::clamp(cellX, 0.0f, float(scene.cellColumns - 1)));
+    const auto y = std::uint32_t(std::clamp(cellY, 0.0f, float(scene.cellRows - 1)));
+    const std::uint32_t c = y * scene.cellColumns + x;
+    entry = scene.cells[c].sphere;
+    end = scene.cells[c + 1].sphere;
+}
+
+inline bool nextCandidate(std::span<const gpu::GpuCellEntry> cells, std::uint32_t& entry,
+                          std::uint32_t end, float originZ, float margin, float high,
+                          std::uint32_t& first, std::uint32_t& count) {
+    first = count = 0;
+    if (entry >= end) return false;
+    const gpu::GpuCellEntry& e = cells[entry];
+    if (e.nearZ - margin - originZ > high) return false;
+    first = e.sphere;
+    count = 1;
+    ++entry;
+    return true;
+}
+
+template <class Buffers>
+bool nextSpheres(const Buffers& scene, bool cells, std::uint32_t& node, std::uint32_t end,
+                 glm::vec3 origin, glm::vec3 inverseDir, float low, float high, BoxGrowth growth,
+                 std::uint32_t& first, std::uint32_t& count) {
+    if (cells)
+        return nextCandidate(scene.cells, node, end, origin.z, widestMargin(growth), high, first,
+                             count);
+    return nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir, low,
+                    high, growth, first, count);
 }
 
 }  // namespace rt::cpu

@@ -1,6 +1,7 @@
 #include "scene/acceleration.h"
 
 #include "accel/bvh.h"
+#include "accel/primary_cells.h"
 #include "layout.h"
 
 #include <glm/common.hpp>
@@ -52,12 +53,25 @@ float up(double v) {
     return double(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
+// How far beyond its box a primary ray's box test can meet a sphere, in the plane: the margin
+// the reference kernels grow a primary ray's boxes by (shaders/reference.glsl's rayGrowth: 16 u
+// (|x| + |y| + the scene's extent), with no error of its own yet), seed's none; and a pixel
+// more, for the rounding of a sample position's cell in the kernel.
+template <class Real>
+double primaryPad(Variant variant, const SceneBuffersOf<Real>& buffers) {
+    if (variant == Variant::seed) return 1;
+    const double u = variant == Variant::float64 ? doubleRoundoff : floatRoundoff;
+    const double reach = double(buffers.width) + double(buffers.height) + double(buffers.sceneExtent);
+    return 1 + 1.01 * RT_ERROR_MARGIN * 16 * u * reach;
+}
+
 }  // namespace
 
 bool usesBvh(std::size_t sphereCount, Accel accel) {
     switch (accel) {
     case Accel::none: return false;
-    case Accel::bvh: return sphereCount > 0;
+    case Accel::bvh:
+    case Accel::cells: return sphereCount > 0;
     case Accel::automatic: return sphereCount >= bvhCrossover;
     }
     return false;
@@ -91,6 +105,8 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
     const auto growth = visitVariant(variant, [](auto row) { return &decltype(row)::boxGrowth; });
     buffers.sceneExtent = up(extent.size);
     buffers.nodes.clear();
+    buffers.cellColumns = buffers.cellRows = 0;
+    buffers.cells.clear();
     if (!usesBvh(buffers.spheres.size(), accel)) return;
 
     std::vector<Box> boxes;
@@ -101,6 +117,15 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
     const Bvh bvh = buildBvh(boxes);
     auto spheres = buffers.spheres;
     for (std::size_t i = 0; i < bvh.order.size(); ++i) buffers.spheres[i] = spheres[bvh.order[i]];
+    if (accel != Accel::bvh) {
+        std::vector<Box> ordered;
+        for (const std::uint32_t k : bvh.order) ordered.push_back(boxes[k]);
+        PrimaryCells cells = buildPrimaryCells(ordered, buffers.width, buffers.height,
+                                               primaryPad(variant, buffers));
+        buffers.cellColumns = cells.columns;
+        buffers.cellRows = cells.rows;
+        buffers.cells = std::move(cells.entries);
+    }
     for (const BvhNode& n : bvh.nodes)
         buffers.nodes.push_back({
             .lo = {down(n.bounds.lo.x), down(n.bounds.lo.y), down(n.bounds.lo.z)},
@@ -119,8 +144,15 @@ std::string describeAcceleration(const SceneBuffersOf<Real>& buffers, Accel aske
     if (buffers.nodes.empty())
         return "accel: none, every ray tests all " + std::to_string(buffers.spheres.size()) +
                " spheres" + why;
+    const std::size_t table = std::size_t(buffers.cellColumns) * buffers.cellRows + 1;
+    const std::string cells =
+        buffers.cellColumns == 0
+            ? ""
+            : "; primary rays by lists over " + std::to_string(buffers.cellColumns) + " x " +
+                  std::to_string(buffers.cellRows) + " cells, " +
+                  std::to_string(buffers.cells.size() - table) + " entries";
     return "accel: bvh of " + std::to_string(buffers.nodes.size()) + " nodes over " +
-           std::to_string(buffers.spheres.size()) + " spheres" + why;
+           std::to_string(buffers.spheres.size()) + " spheres" + why + cells;
 }
 
 template std::string describeAcceleration<float>(const SceneBuffersOf<float>&, Accel);

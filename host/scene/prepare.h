@@ -40,6 +40,10 @@ struct SceneBuffersOf {
     // The BVH over `spheres` (which then hold the spheres in its leaf order), or nothing: every
     // sphere is tested (host/scene/acceleration.h).
     std::vector<gpu::GpuNode> nodes;
+    // Primary rays' candidate lists over the image's cells (host/accel/primary_cells.h), or none
+    // (cellColumns 0): primary rays then walk the tree too, or test every sphere.
+    std::uint32_t cellColumns = 0, cellRows = 0;
+    std::vector<gpu::GpuCellEntry> cells;
     float sceneExtent = 0;  // the diagonal of the scene's bounds and of the start rectangle
 };
 
@@ -47,15 +51,17 @@ using SceneBuffers = SceneBuffersOf<float>;
 using SceneBuffers64 = SceneBuffersOf<double>;
 
 enum class Accel {
-    automatic,  // a BVH when the scene has enough spheres for it to pay
+    automatic,  // a BVH and primary cells when the scene has enough spheres for them to pay
     none,       // test every sphere
-    bvh,
+    bvh,        // a BVH for every ray, primary rays too
+    cells,      // a BVH, and candidate lists for primary rays (host/accel/primary_cells.h)
 };
 
 inline const char* accelName(Accel accel) {
     switch (accel) {
     case Accel::none: return "none";
     case Accel::bvh: return "bvh";
+    case Accel::cells: return "cells";
     case Accel::automatic: break;
     }
     return "auto";

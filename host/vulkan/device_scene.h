@@ -13,8 +13,9 @@
 
 namespace rt::vulkan {
 
-// A scene buffer read through a texel view: RGBA32F texels for float data, RGBA32UI for the
-// halves of doubles (shaders/scene_buffers.glsl reads them back into the layout.h structs).
+// A scene buffer read through a texel view: RGBA32F texels for float data (RG32F for primary
+// rays' cells), RGBA32UI for the halves of doubles (shaders/scene_buffers.glsl reads them back
+// into the layout.h structs).
 struct TexelBuffer {
     template <class T>
     TexelBuffer(const Context& context, const std::vector<T>& data, vk::Format format)
@@ -34,17 +35,20 @@ struct TexelBuffer {
 // A prepared scene's buffers of one variant on the device, as texel buffers: made once an
 // image, however many bands and passes trace it.
 struct SceneTexels {
+    // `withCells`: the device reads the primary rays' lists (cellsFit); else they stay here.
     template <class Real>
-    SceneTexels(const Context& context, const SceneBuffersOf<Real>& scene) try
+    SceneTexels(const Context& context, const SceneBuffersOf<Real>& scene, bool withCells) try
         : spheres(context, scene.spheres, sceneFormat<Real>),
           materials(context, scene.materials, sceneFormat<Real>),
           lights(context, scene.lights, sceneFormat<Real>),
-          nodes(context, scene.nodes, vk::Format::eR32G32B32A32Sfloat) {
+          nodes(context, scene.nodes, vk::Format::eR32G32B32A32Sfloat),
+          cells(context, withCells ? scene.cells : std::vector<gpu::GpuCellEntry>{},
+                vk::Format::eR32G32Sfloat) {
     } catch (const vk::SystemError& error) {
         throwDeviceError("allocating the scene's buffers on the GPU", error);
     }
 
-    TexelBuffer spheres, materials, lights, nodes;
+    TexelBuffer spheres, materials, lights, nodes, cells;
 
 private:
     template <class Real>

@@ -51,8 +51,17 @@ public:
             texelsOf_ = prepared.id;
         }
         auto& slot = texels_[std::size_t(Row::variant)];
-        if (!slot) slot.emplace(context, prepared.buffers<Row::variant>());
+        const auto& buffers = prepared.buffers<Row::variant>();
+        if (!slot) slot.emplace(context, buffers, cellsFit(buffers));
         return *slot;
+    }
+
+    // Whether the device reads a scene's primary-ray lists: where it has them and one texel
+    // buffer holds them (a real GPU may read as few as 65 536 texels from one); elsewhere its
+    // primary rays walk the tree, with the same bytes.
+    template <class Real>
+    bool cellsFit(const SceneBuffersOf<Real>& buffers) const {
+        return buffers.cellColumns != 0 && buffers.cells.size() <= quirks.maxTexelBufferElements;
     }
 
     bool firstRender = true;  // the pipeline cache's note goes to the first render's report

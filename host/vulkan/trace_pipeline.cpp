@@ -16,6 +16,7 @@ vk::raii::DescriptorSetLayout createSetLayout(const Context& context) {
                            std::pair{RT_BINDING_MATERIALS, Type::eUniformTexelBuffer},
                            std::pair{RT_BINDING_LIGHTS, Type::eUniformTexelBuffer},
                            std::pair{RT_BINDING_NODES, Type::eUniformTexelBuffer},
+                           std::pair{RT_BINDING_CELLS, Type::eUniformTexelBuffer},
                            std::pair{RT_BINDING_PIXELS, Type::eStorageBuffer},
                            std::pair{RT_BINDING_PIXEL_LIST, Type::eStorageBuffer},
                            std::pair{RT_BINDING_COUNTERS, Type::eStorageBuffer},
@@ -66,7 +67,11 @@ vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::Pipeli
         vk::SpecializationMapEntry{.constantID = RT_SPEC_NODE_COUNT,
                                    .offset = offsetof(KernelConstants, nodes), .size = 4},
         vk::SpecializationMapEntry{.constantID = RT_SPEC_SAMPLE_SPREAD,
-                                   .offset = offsetof(KernelConstants, sampleSpread), .size = 4}};
+                                   .offset = offsetof(KernelConstants, sampleSpread), .size = 4},
+        vk::SpecializationMapEntry{.constantID = RT_SPEC_CELL_COLUMNS,
+                                   .offset = offsetof(KernelConstants, cellColumns), .size = 4},
+        vk::SpecializationMapEntry{.constantID = RT_SPEC_CELL_ROWS,
+                                   .offset = offsetof(KernelConstants, cellRows), .size = 4}};
     const vk::SpecializationInfo specialisation{.mapEntryCount = std::uint32_t(entries.size()),
                                                 .pMapEntries = entries.data(),
                                                 .dataSize = sizeof constants,

@@ -15,6 +15,7 @@ namespace rt::vulkan {
 struct KernelConstants {
     std::uint32_t spheres = 0, lights = 0, nodes = 0;
     std::uint32_t sampleSpread = 1;  // a VkBool32: adaptive sampling's sums keep low and high
+    std::uint32_t cellColumns = 0, cellRows = 0;  // primary rays' cells, 0 for none
     friend auto operator<=>(const KernelConstants&, const KernelConstants&) = default;
 };
 

@@ -1,0 +1,31 @@
+// Candidate lists for primary rays. Every primary ray runs along +z from the start plane, at a
+// sample position in the image's rectangle, so the spheres it can meet are those whose box
+// covers its (x, y). The image is cut into cells of RT_CELL_SIZE x RT_CELL_SIZE pixels, and each
+// cell lists the spheres whose box, grown by `pad`, overlaps the cell's sample positions, nearest
+// box first: a primary ray tests its cell's list in that order and stops at the first box beyond
+// its nearest hit so far, with no tree to walk (shaders/traversal.glsl's nextCandidate).
+#pragma once
+
+#include "accel/bvh.h"
+#include "layout.h"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace rt {
+
+struct PrimaryCells {
+    std::uint32_t columns = 0, rows = 0;  // 0: no lists (primary rays walk the tree)
+    std::vector<gpu::GpuCellEntry> entries;  // shaders/layout.h's table, then the lists
+};
+
+// A table and its lists hold at most this many entries (8 bytes each): beyond, none is built.
+inline constexpr std::size_t maxCellEntries = std::size_t(1) << 22;
+
+// `boxes[k]`: sphere k's box (in the order the kernel holds the spheres), already grown by what
+// rounding can do to its hits; `pad`: how far beyond that a ray's own margin can reach, in the
+// plane. The near z is rounded down to float.
+PrimaryCells buildPrimaryCells(std::span<const Box> boxes, int width, int height, double pad);
+
+}  // namespace rt
