@@ -20,8 +20,9 @@ struct PrimaryCells {
     std::vector<gpu::GpuCellEntry> entries;  // shaders/layout.h's table, then the lists
 };
 
-// A table and its lists hold at most this many entries (8 bytes each): beyond, none is built.
-inline constexpr std::size_t maxCellEntries = std::size_t(1) << 22;
+// A table and its lists hold at most this many entries (8 bytes each, 16 MiB): beyond, none is
+// built.
+inline constexpr std::size_t maxCellEntries = std::size_t(1) << 21;
 
 // `boxes[k]`: sphere k's box (in the order the kernel holds the spheres), already grown by what
 // rounding can do to its hits; `pad`: how far beyond that a ray's own margin can reach, in the
