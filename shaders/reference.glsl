@@ -168,8 +168,8 @@ BoxGrowth rayGrowth(RayR ray, bool uncertain) {
     return growth;
 }
 
-// The nearest sphere at t > 0, and whether another could be nearer within the margins. A
-// primary ray walks its cell's list where the scene has them, nearest box first. A
+// The nearest sphere at t > 0, and whether another could be nearer within the margins (a
+// primary ray walks its cell's list where the scene has them, nearest box first). A
 // sphere whose every exact root lies beyond the least reach of the hits so far cannot be
 // nearer (or, if that hit is not the nearest, the doubt is raised by it), so the walk stops
 // there; every sphere it passes by has its roots beyond, so the doubt is the same in any order.

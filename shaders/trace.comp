@@ -4,9 +4,8 @@
 // after sample (host/vulkan/gpu_render_job.cpp). Where the device has no loop limit, or the
 // samples fit its loop budget, one invocation of the RT_SAMPLE_LOOP build traces all of an
 // item's samples instead (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE), or a grid's in chunks where only
-// some fit. Built once per method: RT_METHOD_SEED (the
-// tutorial), RT_METHOD_REFERENCE (in float, or in double with RT_FLOAT64). The CPU twin is
-// host/cpu/trace.h, function for function.
+// some fit. Built once per method: RT_METHOD_SEED (the tutorial), RT_METHOD_REFERENCE (in float,
+// or in double with RT_FLOAT64). The CPU twin is host/cpu/trace.h, function for function.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_EXT_samplerless_texture_functions : require  // texelFetch on a textureBuffer

@@ -1,8 +1,8 @@
 // Which spheres a ray must be tested against: all of them without a BVH, otherwise the leaves
 // whose (grown) boxes its span meets, walked through the skip pointers with no stack; for a
-// primary ray, where the scene has them, its cell's list instead. The CPU
-// twin is host/cpu/traversal.h. The order leaves come in differs from the file's, so every
-// caller breaks ties by the sphere's `order`, never by when it came.
+// primary ray, where the scene has them, its cell's list instead. The CPU twin is
+// host/cpu/traversal.h. The order leaves come in differs from the file's, so every caller breaks
+// ties by the sphere's `order`, never by when it came.
 #ifndef RT_TRAVERSAL_GLSL
 #define RT_TRAVERSAL_GLSL
 
