@@ -74,7 +74,7 @@ RT_SHARED uvec2 tileCell(uint index) {
 #define RT_SAMPLE_RESOLVE 16u   // trace nothing: write every item's average so far
 #define RT_SAMPLE_GRID 32u      // cells of the gridSize x gridSize grid (firstCell ...) in one invocation
 #define RT_SAMPLE_ADAPTIVE 64u  // a listed pixel's adaptive levels (supersampling.h), in one invocation
-                                // (where the device allows, as RT_SAMPLE_GRID): writes the average
+                                // (or in chunks, as RT_SAMPLE_GRID)
 #define RT_TRACE_UNTIL_UNCERTAIN 128u  // the plan traces an uncertain pixel again (method auto):
                                        // its float colour is not kept, so a trace ends at its doubt
 
@@ -251,8 +251,9 @@ RT_STRUCT(PushConstants) {
     // workgroups, so a stride that scatters them gives every thread a share of the costly
     // parts of the image (host/vulkan/workgroup_order.h).
     uint workgroupStride;
-    // RT_SAMPLE_GRID: the grid's cells this invocation traces, row by row from cell firstCell
-    // (a chunk of them where the device's loop budget holds no more).
+    // RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE: the samples this invocation traces, cellCount of them
+    // from firstCell (the grid's cell, row by row; adaptive sampling's sample, level by level):
+    // a chunk of them where the device's loop budget holds no more.
     uint firstCell;
     uint cellCount;
 };

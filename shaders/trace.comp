@@ -132,17 +132,36 @@ uvec2 tilePosition() {
 }
 
 #if defined(RT_SAMPLE_LOOP)
+// Where sample f of a refined pixel's adaptive levels lies (host/render/supersampling.h's
+// adaptiveLevels): the grid `n` and the index `k` of its cell, row by row. Sample 0 is the
+// centre; 1 to 8 the 3 x 3 grid's cells but its centre (k 4); 9 to 80 the 9 x 9 grid's but
+// the 3 x 3 cells' centres, which leave 6 of the 9 cells of every row 3b + 1: 24 a band of 3.
+void adaptiveCell(uint f, out uint n, out uint k) {
+    if (f == 0u) {
+        n = 1u;
+        k = 0u;
+    } else if (f < 9u) {
+        n = 3u;
+        k = f - 1u + (f >= 5u ? 1u : 0u);
+    } else {
+        n = 9u;
+        const uint band = (f - 9u) / 24u, r = (f - 9u) % 24u;
+        const uint m = r - 9u;  // in the band's middle row: x = 0, 2, 3, 5, 6, 8
+        k = r < 9u ? 27u * band + r : r < 15u ? 27u * band + 9u + m + (m + 1u) / 2u : 27u * band + 3u + r;
+    }
+}
+
 // The next cell of this invocation's samples, in the host's order, or false when they are
-// done. RT_SAMPLE_GRID: the gridSize x gridSize grid's cells firstCell to firstCell +
-// cellCount - 1, row by row (all of them, or a chunk the loop budget allows). RT_SAMPLE_ADAPTIVE:
-// a refined pixel's levels (host/render/supersampling.h's adaptiveLevels): the centre, the rest
-// of the 3 x 3 grid, then, where those nine disagree, the rest of the 9 x 9 grid (every cell but
-// the 3 x 3 cells' centres). `n` and `k` are the grid being walked and the index of its next
-// cell; `s` the samples so far.
+// done. RT_SAMPLE_GRID: the gridSize x gridSize grid's cells from cell firstCell, row by row.
+// RT_SAMPLE_ADAPTIVE: a refined pixel's levels (host/render/supersampling.h's adaptiveLevels)
+// from sample firstCell: the centre, the rest of the 3 x 3 grid, then, where those nine
+// disagree, the rest of the 9 x 9 grid (every cell but the 3 x 3 cells' centres). `n` and `k`
+// are the grid being walked and the index of its next cell; `s` the samples so far. The caller
+// stops after cellCount samples (a chunk the loop budget allows).
 bool nextCell(SAMPLE_SUM_T s, inout uint n, inout uint k, out uvec2 cell) {
     const bool adaptive = hasFlag(RT_SAMPLE_ADAPTIVE);
     while (spend()) {
-        if (k == (adaptive ? n * n : push.firstCell + push.cellCount)) {
+        if (k == n * n) {
             if (!adaptive || n == 9u || (n == 3u && samplesAgree(s))) return false;
             n *= 3u;
             k = 0u;
@@ -156,19 +175,23 @@ bool nextCell(SAMPLE_SUM_T s, inout uint n, inout uint k, out uvec2 cell) {
 
 // RT_SAMPLE_LOOP: the item's samples (RT_SAMPLE_GRID or RT_SAMPLE_ADAPTIVE) in this one
 // invocation, summed as one dispatch a sample sums them; where the host chose it
-// (GpuRenderJob::sampleDispatch). A grid's chunk after the first goes on from the item's sum,
-// and one before the last leaves its sum there (RT_SAMPLE_FIRST, RT_SAMPLE_LAST); `traced`:
-// the samples this invocation traced.
+// (GpuRenderJob::sampleDispatch). A chunk after the first goes on from the item's sum, and one
+// before the last leaves its sum there (RT_SAMPLE_FIRST, RT_SAMPLE_LAST); a chunk of the 9 x 9
+// level traces nothing where the first nine samples agree (adding samples only widens their
+// spread, so the sum's spread says what it said at nine). `traced`: the samples this
+// invocation traced.
 void traceSamples(uint item, uvec2 pixel, out uint traced) {
+    const bool adaptive = hasFlag(RT_SAMPLE_ADAPTIVE);
     SAMPLE_SUM_T s;
     s.sum = s.low = s.high = VEC3(0);
     s.samples = s.flags = 0u;
     if (!hasFlag(RT_SAMPLE_FIRST)) s = loadSum(item);
     const uint before = s.samples;
-    uint n = hasFlag(RT_SAMPLE_ADAPTIVE) ? 1u : push.gridSize;
-    uint k = hasFlag(RT_SAMPLE_ADAPTIVE) ? 0u : push.firstCell;
+    uint n = push.gridSize, k = push.firstCell;
+    if (adaptive) adaptiveCell(push.firstCell, n, k);
+    const bool settledAlready = adaptive && push.firstCell >= 9u && samplesAgree(s);
     uvec2 cell;
-    while (nextCell(s, n, k, cell)) {
+    while (!settledAlready && s.samples - before < push.cellCount && nextCell(s, n, k, cell)) {
         uint flags;
         const VEC3 colour = traceSample(samplePosition(pixel, cell.x, cell.y, n), flags);
         addTo(s, colour, flags, s.samples == 0u);

@@ -161,24 +161,29 @@ TEST(SamplingParity, SmallTilesAndListChunksGiveTheSameImage) {
 TEST(SamplingParity, SamplesInOneInvocationGiveTheSameImage) {
     const std::unique_ptr<Backend> inOne = makeBackend(
         {.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 4000, .samplesPerInvocation = 1024});
-    // 16 samples in chunks of 3 (and a last of 1), 4 in two of 2; adaptive sampling one a dispatch.
+    // 16 samples in chunks of 3 (and a last of 1), 4 in two of 2, adaptive sampling's 81 in
+    // chunks of 3; and in chunks of 4, which straddle its levels (samples 8 to 11) and end in 1.
     const std::unique_ptr<Backend> inChunks = makeBackend(
         {.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 4000, .samplesPerInvocation = 3});
+    const std::unique_ptr<Backend> inChunksOf4 = makeBackend(
+        {.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 4000, .samplesPerInvocation = 4});
     const std::unique_ptr<Backend> perDispatch = makeBackend(
         {.kind = BackendKind::gpu, .validation = true, .samplesPerInvocation = 1});
     const Scene scene = randomScene({.seed = 11, .spheres = 16, .width = 97, .height = 61});
     for (const char* method : {"seed", "robust", "double", "auto"})
         for (const char* spp : {"4", "16", "adaptive"}) {
             const RenderSettings settings{.method = methodFromName(method), .sampling = samplingFromName(spp)};
-            RenderReport inOneReport, inChunksReport, perDispatchReport, cpuReport;
+            RenderReport inOneReport, inChunksReport, inChunksOf4Report, perDispatchReport, cpuReport;
             const Image image = inOne->render(scene, settings, inOneReport);
             const std::string what = std::string(method) + ", spp " + spp;
             EXPECT_EQ(image, perDispatch->render(scene, settings, perDispatchReport)) << what;
             EXPECT_EQ(image, inChunks->render(scene, settings, inChunksReport)) << what << ", in chunks";
+            EXPECT_EQ(image, inChunksOf4->render(scene, settings, inChunksOf4Report))
+                << what << ", in chunks of 4";
             test::expectParity(image, test::cpu().render(scene, settings, cpuReport), what);
             // A pixel whose samples outrun this lavapipe's loop budget in one invocation is
             // traced again on the CPU, and the rays the device spent count too.
-            for (const RenderReport* report : {&inOneReport, &inChunksReport}) {
+            for (const RenderReport* report : {&inOneReport, &inChunksReport, &inChunksOf4Report}) {
                 if (report->pixelsOnCpu == perDispatchReport.pixelsOnCpu)
                     EXPECT_EQ(report->primaryRays, perDispatchReport.primaryRays) << what;
                 else
@@ -186,6 +191,8 @@ TEST(SamplingParity, SamplesInOneInvocationGiveTheSameImage) {
             }
             EXPECT_EQ(inOneReport.tally, cpuReport.tally) << what;
             EXPECT_EQ(inChunksReport.tally, cpuReport.tally) << what;
+            EXPECT_EQ(inChunksOf4Report.tally, cpuReport.tally) << what;
+            EXPECT_EQ(inChunksOf4Report.refinedPixels, perDispatchReport.refinedPixels) << what;
         }
 }
 

@@ -198,13 +198,13 @@ private:
     // How the dispatches trace an item's samples (`levels`). Where loops run to their end, or
     // where an item's samples fit the device's loop budget, one dispatch traces all of them in
     // order (`inOne`: RT_SAMPLE_GRID for a whole grid, RT_SAMPLE_ADAPTIVE for adaptive
-    // sampling's levels); where only some of a grid's fit, one dispatch a chunk of them (`chunk`
-    // cells), with running sums between. Either on items fewer by the chunk, so that a dispatch
+    // sampling's levels); where only some fit, one dispatch a chunk of them (`chunk` samples),
+    // with running sums between. Either on items fewer by the chunk, so that a dispatch
     // does no more work than one of a sample each (a display driver's watchdog). Elsewhere one
     // dispatch a sample, with running sums where there are several.
     struct SampleDispatch {
         std::uint32_t inOne = 0;
-        std::uint32_t chunk = 1;  // RT_SAMPLE_GRID: the grid's cells one invocation traces
+        std::uint32_t chunk = 1;  // with inOne: the samples one invocation traces
         bool sums = false;
         int items = 0;  // at most, in one dispatch
     };
@@ -213,17 +213,16 @@ private:
         const std::size_t samples = samplesIn(levels);
         if (samples < 2) return {0, 1, false, maxItems(false)};
         const std::size_t fit = samplesThatFit<Row>(samples);
-        if (levels == adaptiveLevels() && fit >= samples)
-            return {RT_SAMPLE_ADAPTIVE, std::uint32_t(samples), false,
-                    std::max(1, maxItems(false) / int(samples))};
+        const bool adaptive = levels == adaptiveLevels();
         const bool grid =
             levels.size() == 1 && levels.front() == gridSamples(int(levels.front().front().n));
-        if (grid && fit >= 2) {
+        if ((adaptive || grid) && fit >= 2) {
             // As many dispatches as the budget needs, their chunks as even as they can be.
             const std::size_t dispatches = (samples + fit - 1) / fit;
             const std::size_t chunk = (samples + dispatches - 1) / dispatches;
             const bool sums = dispatches > 1;
-            return {RT_SAMPLE_GRID, std::uint32_t(chunk), sums, std::max(1, maxItems(sums) / int(chunk))};
+            return {adaptive ? RT_SAMPLE_ADAPTIVE : RT_SAMPLE_GRID, std::uint32_t(chunk), sums,
+                    std::max(1, maxItems(sums) / int(chunk))};
         }
         return {0, 1, true, maxItems(true)};
     }
@@ -278,8 +277,8 @@ private:
     }
 
     // The dispatches of a tile whose items trace their samples in the kernel's own loop
-    // (how.inOne): a grid's chunks in turn, the first starting each item's sum and the last
-    // writing its average; adaptive sampling's levels in one.
+    // (how.inOne): the chunks in turn, the first starting each item's sum and the last writing
+    // its average (for adaptive sampling: whether or not its 9 x 9 level was traced).
     template <class Row>
     void addSampleLoops(const TracePipeline& pipeline, DeviceScene& deviceScene, const Tile& tile,
                         const SampleLevels& levels, const SampleDispatch& how,
