@@ -128,8 +128,8 @@ struct BackendOptions {
     bool thoroughValidation = false;    // GPU: also sync, GPU-assisted, best practices (implies validation)
     unsigned threads = 0;               // CPU: 0 means every core
     int maxTilePixels = 0;              // GPU: pixels a dispatch draws at most; 0: 4 Mi
-    // GPU: how many of a pixel's samples one invocation traces (RT_SAMPLE_GRID: a grid's, in
-    // chunks of this many; RT_SAMPLE_ADAPTIVE: adaptive sampling's, if all fit); 1 is one
+    // GPU: how many of a pixel's samples one invocation traces (RT_SAMPLE_GRID, a grid's, or
+    // RT_SAMPLE_ADAPTIVE, adaptive sampling's refine pass: in chunks of this many); 1 is one
     // dispatch a sample. By default all where the device has no loop limit, else as many as fit
     // its loop budget by the kernel's bound. Forced, the loop budget still holds on a device
     // with a limit (the tests take these paths so on lavapipe 22.3).
