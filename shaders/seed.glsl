@@ -46,6 +46,19 @@ bool hitSphere(Ray r, GpuSphere s, inout float t) {
 // list where the scene has them.
 void closestSphere(Ray r, bool primary, inout float t, out int closest) {
     closest = -1;
+    // Without a tree, the tutorial's own loop: every sphere in file order (so an equal hit keeps
+    // the first), a constant trip count that lavapipe unrolls.
+    if (NODE_COUNT == 0u) {
+        for (uint k = 0u; spend() && k < SPHERE_COUNT; ++k) {
+            float root;
+            seedRoot(r, sphereAt(k), root);
+            if (root < t) {
+                t = root;
+                closest = int(k);
+            }
+        }
+        return;
+    }
     uint closestOrder = 0u;
     const vec3 inverseDir = walkInverse(r.dir);
     const bool cells = primary && CELL_COLUMNS != 0u;
@@ -67,6 +80,11 @@ void closestSphere(Ray r, bool primary, inout float t, out int closest) {
 }
 
 bool inShadow(Ray lightRay, float t) {
+    if (NODE_COUNT == 0u) {  // as closestSphere's loop without a tree
+        for (uint k = 0u; spend() && k < SPHERE_COUNT; ++k)
+            if (hitSphere(lightRay, sphereAt(k), t)) return true;
+        return false;
+    }
     const vec3 inverseDir = walkInverse(lightRay.dir);
     uint node = 0u, first, count;
     while (spend() && nextLeaf(node, lightRay.start, inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count))

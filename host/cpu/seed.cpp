@@ -32,6 +32,19 @@ bool hitSphere(const Ray& r, const gpu::GpuSphere& s, float& t) {
 
 void closestSphere(const SceneBuffers& scene, const Ray& r, bool primary, float& t, int& closest) {
     closest = -1;
+    // Without a tree, the tutorial's own loop: every sphere in file order (so an equal hit keeps
+    // the first), as the kernel's constant trip count.
+    if (scene.nodes.empty()) {
+        for (std::uint32_t k = 0; k < scene.spheres.size(); ++k) {
+            float root;
+            seedRoot(r, scene.spheres[k], root);
+            if (root < t) {
+                t = root;
+                closest = int(k);
+            }
+        }
+        return;
+    }
     std::uint32_t closestOrder = 0;
     const glm::vec3 inverseDir = walkInverse(scene.nodes, r.dir);
     const bool cells = primary && scene.cellColumns != 0;
@@ -53,6 +66,11 @@ void closestSphere(const SceneBuffers& scene, const Ray& r, bool primary, float&
 }
 
 bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t) {
+    if (scene.nodes.empty()) {  // as closestSphere's loop without a tree
+        for (const gpu::GpuSphere& s : scene.spheres)
+            if (hitSphere(lightRay, s, t)) return true;
+        return false;
+    }
     const glm::vec3 inverseDir = walkInverse(scene.nodes, lightRay.dir);
     std::uint32_t node = 0, first, count;
     while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, lightRay.start,
