@@ -1,17 +1,13 @@
 #include "accel/primary_cells.h"
 
+#include "accel/float_bounds.h"
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace rt {
 
 namespace {
-
-float down(double v) {
-    const float f = float(v);
-    return double(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
 
 // The cells a span [lo, hi] of positions overlaps, along an axis of `count` cells whose first
 // starts at -0.5 (the sample positions of pixel 0 start there); false if it overlaps none.
@@ -64,7 +60,7 @@ PrimaryCells buildPrimaryCells(std::span<const Box> boxes, int width, int height
             for (std::uint32_t x = c.x0; x <= c.x1; ++x) {
                 const std::size_t cell = std::size_t(y) * columns + x;
                 cells.entries[cells.entries[cell].sphere + filled[cell]++] = {
-                    .sphere = std::uint32_t(k), .nearZ = down(boxes[k].lo.z)};
+                    .sphere = std::uint32_t(k), .nearZ = floatBelow(boxes[k].lo.z)};
             }
     }
     // Nearest box first; an equal near z by sphere index, so the lists are the same everywhere.

@@ -1,6 +1,7 @@
 #include "scene/acceleration.h"
 
 #include "accel/bvh.h"
+#include "accel/float_bounds.h"
 #include "accel/primary_cells.h"
 #include "layout.h"
 
@@ -9,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace rt {
 
@@ -41,16 +41,6 @@ double slabSlack(const SceneExtent& e) { return 16 * floatRoundoff * (e.magnitud
 // growth is added per ray, shaders/reference.glsl's rayGrowth), in units of roundoff u.
 double referenceGrowth(double u, double radius, const SceneExtent& e) {
     return RT_ERROR_MARGIN * u * (6 * e.magnitude + 3 * radius) + slabSlack(e);
-}
-
-float down(double v) {
-    const float f = float(v);
-    return double(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
-
-float up(double v) {
-    const float f = float(v);
-    return double(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
 // How far beyond its box a primary ray's box test can meet a sphere, in the plane: the margin
@@ -103,7 +93,7 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
     const double startZ = variant == Variant::seed ? double(RT_SEED_START_Z) : 0.0;
     const SceneExtent extent = extentOf(buffers, startZ);
     const auto growth = visitVariant(variant, [](auto row) { return &decltype(row)::boxGrowth; });
-    buffers.sceneExtent = up(extent.size);
+    buffers.sceneExtent = floatAbove(extent.size);
     buffers.nodes.clear();
     buffers.cellColumns = buffers.cellRows = 0;
     buffers.cells.clear();
@@ -128,9 +118,9 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
     }
     for (const BvhNode& n : bvh.nodes)
         buffers.nodes.push_back({
-            .lo = {down(n.bounds.lo.x), down(n.bounds.lo.y), down(n.bounds.lo.z)},
+            .lo = {floatBelow(n.bounds.lo.x), floatBelow(n.bounds.lo.y), floatBelow(n.bounds.lo.z)},
             .skip = n.skip,
-            .hi = {up(n.bounds.hi.x), up(n.bounds.hi.y), up(n.bounds.hi.z)},
+            .hi = {floatAbove(n.bounds.hi.x), floatAbove(n.bounds.hi.y), floatAbove(n.bounds.hi.z)},
             .leaf = n.count == 0 ? 0u : gpu::packLeaf(n.first, n.count),
         });
 }
