@@ -25,20 +25,6 @@ constexpr int maxSumItems = 1 << 20;
 
 constexpr std::string_view noTimestamps = "the device has no timestamps: trace time is wall-clock";
 
-// The kernel's specialisation for a scene and a sampling: only adaptive sampling asks whether a
-// pixel's samples agree, so only its sums keep their spread; `cells`: the device reads the
-// primary rays' lists (GpuDevice::cellsFit).
-template <class Real>
-KernelConstants constantsOf(const SceneBuffersOf<Real>& buffers, const Sampling& sampling,
-                            bool cells) {
-    return {.spheres = std::uint32_t(buffers.spheres.size()),
-            .lights = std::uint32_t(buffers.lights.size()),
-            .nodes = std::uint32_t(buffers.nodes.size()),
-            .sampleSpread = sampling.adaptive ? 1u : 0u,
-            .cellColumns = cells ? buffers.cellColumns : 0u,
-            .cellRows = cells ? buffers.cellRows : 0u};
-}
-
 Rgb8 rgbOf(std::uint32_t pixel) {
     return {std::uint8_t(pixel), std::uint8_t(pixel >> 8), std::uint8_t(pixel >> 16)};
 }
@@ -115,6 +101,20 @@ private:
         Leftovers again;
         renderList<Row>(pixels, levels, again, true);
         finishOnCpu(again.unfinished, levels, onCpu, loopLimitReason(context_.info.name));
+    }
+
+    // The kernel's specialisation for a scene and this render's sampling: only adaptive sampling
+    // asks whether a pixel's samples agree, so only its sums keep their spread; the primary
+    // rays' lists where the device reads them (GpuDevice::cellsFit, as its texels hold them).
+    template <class Real>
+    KernelConstants constantsOf(const SceneBuffersOf<Real>& buffers) const {
+        const bool cells = device_.cellsFit(buffers);
+        return {.spheres = std::uint32_t(buffers.spheres.size()),
+                .lights = std::uint32_t(buffers.lights.size()),
+                .nodes = std::uint32_t(buffers.nodes.size()),
+                .sampleSpread = sampling_.adaptive ? 1u : 0u,
+                .cellColumns = cells ? buffers.cellColumns : 0u,
+                .cellRows = cells ? buffers.cellRows : 0u};
     }
 
     // Refuses what this device cannot run whole.
@@ -305,8 +305,7 @@ private:
         const Image& image = job_.image;
         const SampleDispatch how = sampleDispatch<Row>(levels);
         const bool grid = how.inOne != 0;
-        const KernelConstants constants = constantsOf(buffers, sampling_, device_.cellsFit(buffers));
-        const TracePipeline& pipeline = device_.pipelineFor<Row>(constants, grid, report_);
+        const TracePipeline& pipeline = device_.pipelineFor<Row>(constantsOf(buffers), grid, report_);
         const int tileWidth = std::min({image.width, maxTileWidth, how.items});
         const int tileHeight = std::max(1, std::min(image.height, how.items / tileWidth));
         DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
@@ -340,8 +339,7 @@ private:
         checkFits(buffers);
         const SampleDispatch how = sampleDispatch<Row>(levels);
         const TracePipeline& pipeline =
-            device_.pipelineFor<Row>(constantsOf(buffers, sampling_, device_.cellsFit(buffers)),
-                                     how.inOne != 0, report_);
+            device_.pipelineFor<Row>(constantsOf(buffers), how.inOne != 0, report_);
         const std::size_t chunk = std::min(list.size(), std::size_t(how.items));
         const int width = int(std::min<std::size_t>(chunk, maxTileWidth));
         const int height = int((chunk + std::size_t(width) - 1) / std::size_t(width));
