@@ -113,15 +113,36 @@ bool sphereRoots(RayR ray, SPHERE_T s, out RootsR roots) {
     return true;
 }
 
+// The tests of traversal.glsl's beyondReach on one sphere the line meets or grazes: its chord,
+// grown by extentError, ends at axis + spread, within its grown box, and its box lies ahead by
+// at most axis + r |dir|_1. Half a base of slack less than the node's tests, so every sphere of
+// a node beyondReach passes by is passed by here too (a walk's doubts do not depend on the tree),
+// and half a base for the rounding. The float line meets no sphere that this passes by.
+bool rootsBeyondReach(RootsR roots, SPHERE_T s, VEC3 origin, BoxGrowth growth) {
+    const vec3 offset = abs(vec3(s.center) - vec3(origin));
+    precise float least = max(max(offset.x, offset.y), offset.z) - float(s.radius) - growth.base;
+    precise float chordEnd = float(roots.axis) + float(roots.spread);
+    precise float beforeLeast = least - 0.5 * growth.base;
+    if (chordEnd < beforeLeast) return true;
+    if (growth.slope >= 1.0) return false;
+    const vec3 d = abs(growth.dir);
+    precise float front = float(roots.axis) + float(s.radius) * (d.x + d.y + d.z);
+    precise float bound = (1.0 - growth.slope) * least - 1.5 * growth.base;
+    return front < bound;
+}
+
 // One sphere as a candidate for the nearest hit. The sphere the ray leaves is not met again,
 // unless the ray left it from inside: then only its far root counts. An equal hit goes to the
 // sphere first in the file. Candidates other than the nearest (and grazing ones) leave in
 // nearestOther how near they could be; a root near 0 may lie on either side of the origin.
-void considerHit(RayR ray, int i, SPHERE_T s, int leaving, bool leavingInside, inout HitR hit,
-                 inout uint hitOrder, inout REAL nearestOther, inout bool doubt) {
+// A sphere the exact ray cannot reach (rootsBeyondReach, for a wide growth) is passed by: its
+// doubts could not be real.
+void considerHit(RayR ray, int i, SPHERE_T s, int leaving, bool leavingInside, BoxGrowth growth,
+                 inout HitR hit, inout uint hitOrder, inout REAL nearestOther, inout bool doubt) {
     if (i == leaving && !leavingInside) return;
     RootsR roots;
     if (!sphereRoots(ray, s, roots)) return;
+    if (growth.wide && rootsBeyondReach(roots, s, ray.origin, growth)) return;
     precise REAL margin = ERROR_MARGIN * roots.tError;
     precise REAL nearMargin = ERROR_MARGIN * roots.tErrorNear;
     // Where the exact roots may lie: within the margin of the float ones, and within the
@@ -159,12 +180,15 @@ BoxGrowth rayGrowth(RayR ray, bool uncertain) {
     const REAL u = REAL_ROUNDOFF;
     const REAL extent = REAL(push.sceneExtent);
     const REAL rounding = REAL(16) * u * (sizeR(ray.origin) + extent);
-    if (uncertain) return BoxGrowth(float(ERROR_MARGIN * rounding), 0.0, float(extent));
+    const vec3 dir = vec3(ray.dir);
+    if (uncertain) return BoxGrowth(float(ERROR_MARGIN * rounding), 0.0, float(extent), dir, false);
     const BoxGrowth growth = BoxGrowth(float(ERROR_MARGIN * (ray.originError + rounding)),
-                                       float(ERROR_MARGIN * ray.dirError), float(extent));
+                                       float(ERROR_MARGIN * ray.dirError), float(extent), dir,
+                                       false);
     // Where the direction's share is no more than the rest (a primary ray's, most shadow rays'),
     // one margin for every box costs less than working each box's out.
-    if (growth.slope * growth.cap <= growth.base) return BoxGrowth(widestMargin(growth), 0.0, 0.0);
+    if (growth.slope * growth.cap <= growth.base)
+        return BoxGrowth(widestMargin(growth), 0.0, 0.0, dir, false);
     return growth;
 }
 
@@ -173,16 +197,24 @@ BoxGrowth rayGrowth(RayR ray, bool uncertain) {
 // sphere whose every exact root lies beyond the least reach of the hits so far cannot be
 // nearer (or, if that hit is not the nearest, the doubt is raised by it), so the walk stops
 // there; every sphere it passes by has its roots beyond, so the doubt is the same in any order.
+// Where a doubt would not count (doubtCounts false: the pixel is uncertain already, or this
+// path carries too little to move a byte), only float's answer matters, and the walk holds
+// float's own line from the start; where one does, it does from the first doubt on (a doubt
+// stays). With untilUncertain (auto's float pass, whose uncertain pixels are traced again) the
+// walk ends at the first doubt instead, and no box beyond the nearest other candidate is
+// entered: a hit there could not clear the doubt that candidate raises.
 // (Out parameters, not a return value: glslang 12 crashes tracing `precise` back through it.)
 void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool uncertain,
-                out HitR hit, out bool doubt) {
+                bool doubtCounts, bool untilUncertain, out HitR hit, out bool doubt) {
     doubt = false;
     hit = HitR(-1, REAL(0), REAL(0), false, REAL(0), REAL(0));
     uint hitOrder = 0u;
     REAL nearestOther = REAL_MAX;  // the least low of every other candidate
     REAL leastReach = REAL_MAX;
-    const BoxGrowth growth = rayGrowth(ray, uncertain);
-    const float margin = widestMargin(growth);
+    bool narrowed = uncertain || !doubtCounts;
+    BoxGrowth growth = rayGrowth(ray, narrowed);
+    growth.wide = growth.slope > RT_WIDE_SLOPE;
+    float margin = widestMargin(growth);
     const vec3 origin = vec3(ray.origin), inverseDir = walkInverse(vec3(ray.dir));
     float far = RT_FLOAT_MAX;
     const bool cells = primary && CELL_COLUMNS != 0u;
@@ -191,8 +223,17 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
     while (spend() &&
            nextSpheres(cells, node, end, origin, inverseDir, -margin, far, growth, first, count)) {
         for (uint k = first; spend() && k < first + count; ++k)
-            considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, hit, hitOrder,
+            considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, growth, hit, hitOrder,
                         nearestOther, doubt);
+        if (!narrowed && doubt) {
+            if (untilUncertain) return;
+            growth.slope = 0.0;
+            growth.wide = false;
+            margin = growth.base;
+            narrowed = true;
+        }
+        if (!narrowed && untilUncertain && nearestOther < REAL_MAX)
+            far = min(far, float(nearestOther) + growth.base);
         if (hit.sphere >= 0 && hit.reach < leastReach) {
             leastReach = hit.reach;
             far = float(leastReach) + margin;
@@ -302,10 +343,11 @@ VEC3 traceReference(vec2 position, out uint flags) {
     for (bounce = 0u; spend() && bounce < push.maxBounces; ++bounce) {
         HitR hit;
         bool doubt;
-        closestHit(ray, bounce == 0u, leaving, leavingInside, uncertain, hit, doubt);
         // Another hit would change at most what this path still carries.
-        if (doubt && coef * maxChannel(VEC3(push.remainingBound)) * REAL(255) >= REAL(1))
-            uncertain = true;
+        const bool doubtCounts = coef * maxChannel(VEC3(push.remainingBound)) * REAL(255) >= REAL(1);
+        closestHit(ray, bounce == 0u, leaving, leavingInside, uncertain, doubtCounts,
+                   untilUncertain, hit, doubt);
+        if (doubt && doubtCounts) uncertain = true;
         if (hit.sphere < 0 || (uncertain && untilUncertain)) break;
 
         const SPHERE_T s = sphereAt(uint(hit.sphere));

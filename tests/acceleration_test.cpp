@@ -67,6 +67,10 @@ INSTANTIATE_TEST_SUITE_P(Scenes, SameWithAndWithoutBvh,
                          testing::Values(AccelCase{21, 1, 64, 48, 0}, AccelCase{22, 2, 64, 48, 1},
                                          AccelCase{23, 7, 97, 61, 3}, AccelCase{24, 64, 160, 120, 16},
                                          AccelCase{25, 512, 200, 150, 64},
+                                         // Small spheres, dense: many reflections off them
+                                         // know their direction only within a wide cone
+                                         // (traversal.h's beyondReach skips nodes for them).
+                                         AccelCase{32, 1024, 160, 120, 0},
                                          AccelCase{26, 4096, 96, 72, 256}),
                          [](const testing::TestParamInfo<AccelCase>& info) {
                              return std::to_string(info.param.spheres) + "spheres";

@@ -92,11 +92,11 @@ TEST(Reference, TheSphereARayLeavesIsExcludedExactly) {
     const Exact::RayR up{g.point, {0, 1, 0}, 0, 0};
     Exact::HitR hit;
     bool doubt = false;
-    Exact::closestHit(g.scene, up, false, 0, false, false, hit, doubt);  // leaving sphere 0 upwards
+    Exact::closestHit(g.scene, up, false, 0, false, false, true, false, hit, doubt);  // leaving sphere 0 upwards
     EXPECT_EQ(hit.sphere, 1);
     EXPECT_NEAR(hit.t, Gap::gap, 1e-12);
     const Exact::RayR down{g.point, {0, -1, 0}, 0, 0};  // as if it left sphere 1 downwards
-    Exact::closestHit(g.scene, down, false, 1, false, false, hit, doubt);
+    Exact::closestHit(g.scene, down, false, 1, false, false, true, false, hit, doubt);
     EXPECT_EQ(hit.sphere, 0);
     EXPECT_EQ(hit.inside, true);  // it starts on sphere 0's surface: the far root, 20 below
     EXPECT_NEAR(hit.t, 20, 1e-9);

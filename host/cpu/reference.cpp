@@ -66,12 +66,28 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
 }
 
 template <class Real>
+bool Reference<Real>::rootsBeyondReach(const RootsR& roots, const Sphere& s, Vec3 origin,
+                                       BoxGrowth growth) {
+    const glm::vec3 offset = glm::abs(glm::vec3(s.center) - glm::vec3(origin));
+    const float least =
+        std::max(std::max(offset.x, offset.y), offset.z) - float(s.radius) - growth.base;
+    const float chordEnd = float(roots.axis) + float(roots.spread);
+    const float beforeLeast = least - 0.5f * growth.base;
+    if (chordEnd < beforeLeast) return true;
+    if (growth.slope >= 1.0f) return false;
+    const glm::vec3 d = glm::abs(growth.dir);
+    const float front = float(roots.axis) + float(s.radius) * (d.x + d.y + d.z);
+    return front < (1.0f - growth.slope) * least - 1.5f * growth.base;
+}
+
+template <class Real>
 void Reference<Real>::considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
-                                  int leaving, bool leavingInside, HitR& hit,
+                                  int leaving, bool leavingInside, BoxGrowth growth, HitR& hit,
                                   std::uint32_t& hitOrder, Real& nearestOther, bool& doubt) {
     if (i == leaving && !leavingInside) return;
     RootsR roots;
     if (!sphereRoots(ray, s, roots, Real(scene.sceneExtent))) return;
+    if (growth.wide && rootsBeyondReach(roots, s, ray.origin, growth)) return;
     const Real margin = errorMargin * roots.tError;
     const Real nearMargin = errorMargin * roots.tErrorNear;
     const Real nearLow = std::max(roots.tNear - nearMargin, roots.axis - roots.spread);
@@ -101,23 +117,28 @@ BoxGrowth Reference<Real>::rayGrowth(const Buffers& scene, const RayR& ray, bool
     const Real u = roundoff;
     const Real extent = Real(scene.sceneExtent);
     const Real rounding = Real(16) * u * (sizeR(ray.origin) + extent);
-    if (uncertain) return {float(errorMargin * rounding), 0.0f, float(extent)};
+    const glm::vec3 dir(ray.dir);
+    if (uncertain) return {float(errorMargin * rounding), 0.0f, float(extent), dir, false};
     const BoxGrowth growth{float(errorMargin * (ray.originError + rounding)),
-                           float(errorMargin * ray.dirError), float(extent)};
-    if (growth.slope * growth.cap <= growth.base) return {widestMargin(growth), 0.0f, 0.0f};
+                           float(errorMargin * ray.dirError), float(extent), dir, false};
+    if (growth.slope * growth.cap <= growth.base)
+        return {widestMargin(growth), 0.0f, 0.0f, dir, false};
     return growth;
 }
 
 template <class Real>
 void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool primary, int leaving,
-                                 bool leavingInside, bool uncertain, HitR& hit, bool& doubt) {
+                                 bool leavingInside, bool uncertain, bool doubtCounts,
+                                 bool untilUncertain, HitR& hit, bool& doubt) {
     doubt = false;
     hit = HitR{};
     std::uint32_t hitOrder = 0;
     Real nearestOther = realMax;
     Real leastReach = realMax;
-    const BoxGrowth growth = rayGrowth(scene, ray, uncertain);
-    const float margin = widestMargin(growth);
+    bool narrowed = uncertain || !doubtCounts;
+    BoxGrowth growth = rayGrowth(scene, ray, narrowed);
+    growth.wide = growth.slope > RT_WIDE_SLOPE;
+    float margin = widestMargin(growth);
     const glm::vec3 origin(ray.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(ray.dir));
     float far = RT_FLOAT_MAX;
     const bool cells = primary && scene.cellColumns != 0;
@@ -126,8 +147,17 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool pri
     while (nextSpheres(scene, cells, node, end, origin, inverseDir, -margin, far, growth, first,
                        count)) {
         for (std::uint32_t k = first; k < first + count; ++k)
-            considerHit(scene, ray, int(k), scene.spheres[k], leaving, leavingInside, hit,
-                        hitOrder, nearestOther, doubt);
+            considerHit(scene, ray, int(k), scene.spheres[k], leaving, leavingInside, growth,
+                        hit, hitOrder, nearestOther, doubt);
+        if (!narrowed && doubt) {
+            if (untilUncertain) return;
+            growth.slope = 0.0f;
+            growth.wide = false;
+            margin = growth.base;
+            narrowed = true;
+        }
+        if (!narrowed && untilUncertain && nearestOther < realMax)
+            far = std::min(far, float(nearestOther) + growth.base);
         if (hit.sphere >= 0 && hit.reach < leastReach) {
             leastReach = hit.reach;
             far = float(leastReach) + margin;
@@ -233,9 +263,11 @@ auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position,
     for (bounce = 0; bounce < scene.maxBounces; ++bounce) {
         HitR hit;
         bool doubt;
-        closestHit(scene, ray, bounce == 0, leaving, leavingInside, uncertain, hit, doubt);
-        if (doubt && coef * maxChannel(Vec3(scene.remainingBound)) * Real(255) >= Real(1))
-            uncertain = true;
+        const bool doubtCounts =
+            coef * maxChannel(Vec3(scene.remainingBound)) * Real(255) >= Real(1);
+        closestHit(scene, ray, bounce == 0, leaving, leavingInside, uncertain, doubtCounts,
+                   untilUncertain, hit, doubt);
+        if (doubt && doubtCounts) uncertain = true;
         if (hit.sphere < 0 || (uncertain && untilUncertain)) break;
 
         const Sphere& s = scene.spheres[std::size_t(hit.sphere)];
