@@ -82,6 +82,14 @@ rt_add_kernel(traceDoubleSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64)
 rt_add_kernel(traceSeedLoopSpv trace.comp RT_METHOD_SEED RT_SAMPLE_LOOP)
 rt_add_kernel(traceRobustLoopSpv trace.comp RT_METHOD_REFERENCE RT_SAMPLE_LOOP)
 rt_add_kernel(traceDoubleLoopSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_SAMPLE_LOOP)
+# And all six without the tree's walks, for scenes that have no tree (shaders/traversal.glsl).
+rt_add_kernel(traceSeedNoTreeSpv trace.comp RT_METHOD_SEED RT_WITHOUT_TREE)
+rt_add_kernel(traceRobustNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_WITHOUT_TREE)
+rt_add_kernel(traceDoubleNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_WITHOUT_TREE)
+rt_add_kernel(traceSeedLoopNoTreeSpv trace.comp RT_METHOD_SEED RT_SAMPLE_LOOP RT_WITHOUT_TREE)
+rt_add_kernel(traceRobustLoopNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_SAMPLE_LOOP RT_WITHOUT_TREE)
+rt_add_kernel(traceDoubleLoopNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_SAMPLE_LOOP
+              RT_WITHOUT_TREE)
 rt_add_kernel(probeLoopLimitSpv probe_loop_limit.comp)
 
 # ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------

@@ -59,6 +59,7 @@ void closestSphere(Ray r, bool primary, inout float t, out int closest) {
         }
         return;
     }
+#ifndef RT_WITHOUT_TREE
     uint closestOrder = 0u;
     const vec3 inverseDir = walkInverse(r.dir);
     const bool cells = primary && CELL_COLUMNS != 0u;
@@ -77,6 +78,7 @@ void closestSphere(Ray r, bool primary, inout float t, out int closest) {
             }
         }
     }
+#endif
 }
 
 bool inShadow(Ray lightRay, float t) {
@@ -85,11 +87,13 @@ bool inShadow(Ray lightRay, float t) {
             if (hitSphere(lightRay, sphereAt(k), t)) return true;
         return false;
     }
+#ifndef RT_WITHOUT_TREE
     const vec3 inverseDir = walkInverse(lightRay.dir);
     uint node = 0u, first, count;
     while (spend() && nextLeaf(node, lightRay.start, inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count))
         for (uint k = first; spend() && k < first + count; ++k)
             if (hitSphere(lightRay, sphereAt(k), t)) return true;
+#endif
     return false;
 }
 

@@ -6,6 +6,11 @@
 #ifndef RT_TRAVERSAL_GLSL
 #define RT_TRAVERSAL_GLSL
 
+// Built with RT_WITHOUT_TREE for scenes with neither a tree nor primary cells (the default
+// scene's three spheres): the walks' code is left out of the SPIR-V, where NODE_COUNT == 0 would
+// only fold it away after lavapipe had translated it (variant.h's VariantRow::kernel picks the
+// build; docs/performance.md, section 4).
+
 // 1 / d, with a component of 0 replaced by +-1e-20 first: a slab test then never meets
 // 0 * infinity, and the box still spans the whole axis for a ray parallel to it.
 vec3 safeInverse(vec3 d) {
@@ -91,6 +96,7 @@ bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float hi
         node = 1u;
         return more;
     }
+#ifndef RT_WITHOUT_TREE
     while (spend() && node < NODE_COUNT) {
         const GpuNode n = nodeAt(node);
         const vec2 span = boxSpan(n, origin, inverseDir, nodeMargin(n, origin, growth));
@@ -106,6 +112,7 @@ bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float hi
             return true;
         }
     }
+#endif
     first = 0u;
     count = 0u;
     return false;
@@ -114,12 +121,17 @@ bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float hi
 // Primary rays' candidate lists (host/accel/primary_cells.h): the entries [entry, end) of the
 // list of the cell that holds the ray's (x, y).
 void cellList(vec3 origin, out uint entry, out uint end) {
+#ifdef RT_WITHOUT_TREE
+    entry = 0u;
+    end = 0u;
+#else
     const vec2 cell = floor((origin.xy + vec2(0.5)) / float(RT_CELL_SIZE));
     const uint x = uint(clamp(cell.x, 0.0, float(CELL_COLUMNS - 1u)));
     const uint y = uint(clamp(cell.y, 0.0, float(CELL_ROWS - 1u)));
     const uint c = y * CELL_COLUMNS + x;
     entry = cellAt(c).sphere;
     end = cellAt(c + 1u).sphere;
+#endif
 }
 
 // The next sphere of a cell's list (as a leaf of one) whose box, grown by `margin`, starts no
@@ -142,7 +154,9 @@ bool nextCandidate(inout uint entry, uint end, float originZ, float margin, floa
 // (`cells`, with cellList's `end`), any other ray the tree (nextLeaf).
 bool nextSpheres(bool cells, inout uint node, uint end, vec3 origin, vec3 inverseDir, float low,
                  float high, BoxGrowth growth, out uint first, out uint count) {
+#ifndef RT_WITHOUT_TREE
     if (cells) return nextCandidate(node, end, origin.z, widestMargin(growth), high, first, count);
+#endif
     return nextLeaf(node, origin, inverseDir, low, high, growth, first, count);
 }
 

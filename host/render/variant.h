@@ -34,6 +34,15 @@ struct PixelPass {
     bool untilUncertain = false;
 };
 
+// Which build of a row's kernel a pipeline takes (host/vulkan/shaders.cpp): sampleLoop, the one
+// that traces several of an item's samples in one invocation (RT_SAMPLE_LOOP); tree, the one
+// with the tree's and cells' walks (without: RT_WITHOUT_TREE, for a scene that has neither).
+struct KernelBuild {
+    bool sampleLoop = false;
+    bool tree = true;
+    friend auto operator<=>(const KernelBuild&, const KernelBuild&) = default;
+};
+
 template <Variant V>
 struct VariantRow;
 
@@ -43,7 +52,7 @@ struct VariantRow<Variant::seed> {
     static constexpr Variant variant = Variant::seed;
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
-    static std::span<const std::uint32_t> kernel(bool sampleLoop);
+    static std::span<const std::uint32_t> kernel(KernelBuild build);
     static std::uint64_t traceRun(const SceneBuffersOf<Real>& buffers, const cpu::PixelRun& run,
                                   const SampleLevels& levels, const PixelPass& pass);
 };
@@ -54,7 +63,7 @@ struct VariantRow<Variant::robust> {
     static constexpr Variant variant = Variant::robust;
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
-    static std::span<const std::uint32_t> kernel(bool sampleLoop);
+    static std::span<const std::uint32_t> kernel(KernelBuild build);
     static std::uint64_t traceRun(const SceneBuffersOf<Real>& buffers, const cpu::PixelRun& run,
                                   const SampleLevels& levels, const PixelPass& pass);
 };
@@ -65,7 +74,7 @@ struct VariantRow<Variant::float64> {
     static constexpr Variant variant = Variant::float64;
     static SceneBuffersOf<Real> prepare(const Scene& scene, Accel accel);
     static double boxGrowth(double radius, const SceneExtent& extent);
-    static std::span<const std::uint32_t> kernel(bool sampleLoop);
+    static std::span<const std::uint32_t> kernel(KernelBuild build);
     static std::uint64_t traceRun(const SceneBuffersOf<Real>& buffers, const cpu::PixelRun& run,
                                   const SampleLevels& levels, const PixelPass& pass);
 };

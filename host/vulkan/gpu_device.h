@@ -36,11 +36,14 @@ public:
 
     // The pipeline of a variant's kernel for a scene's counts, compiled on first use (its time
     // goes to report.pipelineMs). sampleLoop: the kernel that traces several of an item's samples
-    // in one invocation (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE), not one.
+    // in one invocation (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE), not one. A scene without a tree or
+    // cells gets the build without their walks, which compiles faster.
     template <class Row>
     const TracePipeline& pipelineFor(KernelConstants constants, bool sampleLoop,
                                      RenderReport& report) {
-        return pipelineFor({Row::variant, sampleLoop}, Row::kernel(sampleLoop), constants, report);
+        const KernelBuild build{.sampleLoop = sampleLoop,
+                                .tree = constants.nodes != 0 || constants.cellColumns != 0};
+        return pipelineFor({Row::variant, build}, Row::kernel(build), constants, report);
     }
 
     // A variant's buffers of `prepared` on the device: uploaded once for each prepared scene.
@@ -67,7 +70,7 @@ public:
     bool firstRender = true;  // the pipeline cache's note goes to the first render's report
 
 private:
-    using Kernel = std::pair<Variant, bool>;  // a variant's kernel: with its sample loop or not
+    using Kernel = std::pair<Variant, KernelBuild>;  // a variant's kernel, and which build
     const TracePipeline& pipelineFor(Kernel which, std::span<const std::uint32_t> kernel,
                                      KernelConstants constants, RenderReport& report);
 
