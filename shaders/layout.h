@@ -94,8 +94,8 @@ RT_SHARED uvec2 tileCell(uint index) {
 // 0.1 and first fails at 0.01; 1, the bound itself, keeps a factor of 10.
 #define RT_ERROR_MARGIN 1
 
-// A closest-hit query whose ray's direction error (the growth's slope) is above this also passes
-// by what its exact ray cannot reach (traversal.glsl's beyondReach, reference.glsl's
+// A closest-hit query in float whose ray's direction error (the growth's slope) is above this
+// also passes by what its exact ray cannot reach (traversal.glsl's beyondReach, reference.glsl's
 // rootsBeyondReach); below it the grown boxes alone prune nearly as much, and the tests only
 // cost (CPU twin, one thread, random 512 and 4096 spheres: 149 and 353 ms with every slope
 // against 141 and 347 ms from 1/16).

@@ -213,7 +213,13 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
     REAL leastReach = REAL_MAX;
     bool narrowed = uncertain || !doubtCounts;
     BoxGrowth growth = rayGrowth(ray, narrowed);
+    // The reach tests' slack is the base, which covers their float rounding only where the
+    // trace is in float too (in double the base is 2^29 times smaller).
+#ifdef RT_FLOAT64
+    growth.wide = false;
+#else
     growth.wide = growth.slope > RT_WIDE_SLOPE;
+#endif
     float margin = widestMargin(growth);
     const vec3 origin = vec3(ray.origin), inverseDir = walkInverse(vec3(ray.dir));
     float far = RT_FLOAT_MAX;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace rt::cpu {
 
@@ -137,7 +138,9 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool pri
     Real leastReach = realMax;
     bool narrowed = uncertain || !doubtCounts;
     BoxGrowth growth = rayGrowth(scene, ray, narrowed);
-    growth.wide = growth.slope > RT_WIDE_SLOPE;
+    // The reach tests' slack is the base, which covers their float rounding only where the
+    // trace is in float too (in double the base is 2^29 times smaller).
+    growth.wide = std::is_same_v<Real, float> && growth.slope > RT_WIDE_SLOPE;
     float margin = widestMargin(growth);
     const glm::vec3 origin(ray.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(ray.dir));
     float far = RT_FLOAT_MAX;
