@@ -73,6 +73,11 @@ TEST(PrimaryCells, TooManyEntriesBuildNone) {
     const PrimaryCells none = buildPrimaryCells(tooMany, 640, 480, 1);
     EXPECT_EQ(none.columns, 0u);
     EXPECT_TRUE(none.entries.empty());
+    // An image whose table alone is over the limit (8192 x 8192 cells), even with no box over it.
+    const std::vector<Box> offImage(1, Box{glm::dvec3(-50, -50, 0), glm::dvec3(-40, -40, 1)});
+    const PrimaryCells huge = buildPrimaryCells(offImage, 65535, 65535, 1);
+    EXPECT_EQ(huge.columns, 0u);
+    EXPECT_TRUE(huge.entries.empty());
 }
 
 }  // namespace

@@ -27,8 +27,10 @@ PrimaryCells buildPrimaryCells(std::span<const Box> boxes, int width, int height
     // A cell covers the sample positions of its pixels, [x - 0.5, x + 0.5] each.
     const auto columns = std::uint32_t((width + RT_CELL_SIZE - 1) / RT_CELL_SIZE);
     const auto rows = std::uint32_t((height + RT_CELL_SIZE - 1) / RT_CELL_SIZE);
+    // The table alone may be over the limit (a large image): then nothing is counted either.
+    std::size_t total = std::size_t(columns) * rows + 1;
+    if (total > maxCellEntries) return cells;
     std::vector<std::uint32_t> counts(std::size_t(columns) * rows, 0);
-    std::size_t total = counts.size() + 1;
     struct Covered {
         std::uint32_t x0, x1, y0, y1;
     };
