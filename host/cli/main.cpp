@@ -142,7 +142,7 @@ int run(const Options& options) {
                          : format == ImageFormat::tga ? rowsHolding(bandPixels, scene.width)
                                                       : scene.height;
     checkRenderMemory(scene, format, options.maxMemory ? options.maxMemory : physicalMemoryBytes(),
-                      sampling, bandRows);
+                      sampling, bandRows, options.accel);
     stats.scene = sceneTimer.milliseconds();
 
     // Opened before the render: an unwritable destination fails now, not after it.

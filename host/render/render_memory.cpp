@@ -1,7 +1,9 @@
 #include "render/render_memory.h"
 
+#include "accel/primary_cells.h"
 #include "base/errors.h"
 #include "layout.h"
+#include "scene/acceleration.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,8 +11,27 @@
 
 namespace rt {
 
+namespace {
+
+// One variant's tree and primary rays' lists (host/scene/acceleration.cpp), at most: a tree of
+// 2n - 1 nodes over n spheres, its order of them and the two copies of their boxes it is built
+// from (48 bytes each); the lists' table of at most maxCellEntries entries, and the counts and
+// spans buildPrimaryCells keeps while it fills them, unless the table's heads alone are over.
+std::uint64_t accelerationBytes(const Scene& scene, Accel accel) {
+    const std::uint64_t n = scene.spheres.size();
+    if (!usesBvh(n, accel)) return 0;
+    const std::uint64_t tree = (2 * n - 1) * sizeof(gpu::GpuNode) + 4 * n + 2 * 48 * n;
+    const std::uint64_t cells = ((std::uint64_t(scene.width) + RT_CELL_SIZE - 1) / RT_CELL_SIZE) *
+                                ((std::uint64_t(scene.height) + RT_CELL_SIZE - 1) / RT_CELL_SIZE);
+    if (accel == Accel::bvh || cells + 1 > maxCellEntries) return tree;
+    const std::uint64_t table = std::min<std::uint64_t>(cells + 1 + n * cells, maxCellEntries);
+    return tree + table * sizeof(gpu::GpuCellEntry) + 4 * cells + 16 * n;
+}
+
+}  // namespace
+
 std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sampling& sampling,
-                                int bandRows) {
+                                int bandRows, Accel accel) {
     const std::uint64_t width = std::uint64_t(scene.width);
     const std::uint64_t pixels = width * std::uint64_t(scene.height);
     const int rows = bandRows > 0 ? std::min(bandRows, scene.height) : scene.height;
@@ -32,7 +53,9 @@ std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sa
         scene.spheres.size() * (sizeof(Sphere) + sizeof(gpu::GpuSphere)) +
         scene.materials.size() * (sizeof(Material) + sizeof(gpu::GpuMaterial)) +
         scene.lights.size() * (sizeof(Light) + sizeof(gpu::GpuLight));
-    return image + writer + gpuTile + flags + sums + refine + sceneBytes;
+    // A plan prepares at most two variants (auto: its float pass and double).
+    const std::uint64_t acceleration = 2 * accelerationBytes(scene, accel);
+    return image + writer + gpuTile + flags + sums + refine + sceneBytes + acceleration;
 }
 
 std::uint64_t physicalMemoryBytes() {
@@ -51,8 +74,8 @@ std::string byteText(std::uint64_t bytes) {
 }
 
 void checkRenderMemory(const Scene& scene, ImageFormat format, std::uint64_t limit,
-                       const Sampling& sampling, int bandRows) {
-    const std::uint64_t needed = renderMemoryBytes(scene, format, sampling, bandRows);
+                       const Sampling& sampling, int bandRows, Accel accel) {
+    const std::uint64_t needed = renderMemoryBytes(scene, format, sampling, bandRows, accel);
     if (needed <= limit) return;
     throw InputError(scene.source + ":" + std::to_string(scene.sizeLine) + ": the " +
                      std::to_string(scene.width) + " x " + std::to_string(scene.height) +

@@ -6,6 +6,7 @@
 #include "image/write_image.h"
 #include "scene/scene.h"
 #include "render/supersampling.h"
+#include "scene/prepare.h"
 
 #include <cstdint>
 #include <string>
@@ -16,7 +17,9 @@ namespace rt {
 // row of margin on each side, and the band cut out of it), the whole image a PNG is gathered
 // into, the writer's buffers (stb's PNG encoder filters and compresses a copy of the whole
 // image; TGA goes out in 1 MiB chunks), a GPU tile of mapped readback memory, the band's flags
-// (a byte a pixel), the scene as written and as buffers; with more than one sample a pixel,
+// (a byte a pixel), the scene as written and as buffers, and where `accel` gives it a tree (and
+// primary rays' lists), those of the two variants a plan may prepare; with more than one sample
+// a pixel,
 // the GPU's running sums (96 bytes an item in double, at most 1 Mi items); with adaptive
 // sampling, the copy of the band it refines and its list of pixels (at most 13 bytes a pixel:
 // every pixel refined). Not counted: the list of
@@ -25,7 +28,7 @@ namespace rt {
 // bandRows: the rows of a band (host/render/band_render.h), 0 for the whole image in one. A TGA goes
 // out band by band, so only the band is held; a PNG is gathered whole for its encoder.
 std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sampling& sampling = {},
-                                int bandRows = 0);
+                                int bandRows = 0, Accel accel = Accel::automatic);
 
 // This machine's physical memory: the default limit, since a render beyond it could only swap
 // or be killed.
@@ -33,7 +36,8 @@ std::uint64_t physicalMemoryBytes();
 
 // Throws InputError "file:line: the W x H image needs about N GiB ..., more than ... allows".
 void checkRenderMemory(const Scene& scene, ImageFormat format, std::uint64_t limit,
-                       const Sampling& sampling = {}, int bandRows = 0);
+                       const Sampling& sampling = {}, int bandRows = 0,
+                       Accel accel = Accel::automatic);
 
 std::string byteText(std::uint64_t bytes);  // "1.5 GiB", "640 KiB", "12 bytes"
 
