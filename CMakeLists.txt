@@ -138,6 +138,7 @@ target_link_libraries(raytracer PUBLIC glm::glm Vulkan::Headers
 add_library(raytracer_vulkan OBJECT
   host/vulkan/validation.cpp
   host/vulkan/context.cpp
+  host/vulkan/driver_select.cpp
   host/vulkan/buffer.cpp
   host/vulkan/device_errors.cpp
   host/vulkan/device_scene.cpp

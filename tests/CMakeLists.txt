@@ -16,6 +16,7 @@ add_executable(raytrace_tests
   cli_bands_test.cpp
   cli_faults_test.cpp
   device_quirks_test.cpp
+  driver_select_test.cpp
   fault_injection_test.cpp
   file_watcher_test.cpp
   install_test.cpp

@@ -1,6 +1,7 @@
 #include "vulkan/context.h"
 
 #include "base/errors.h"
+#include "vulkan/driver_select.h"
 
 #include <algorithm>
 #include <array>
@@ -79,24 +80,6 @@ std::string lowercase(std::string text) {
     std::ranges::transform(text, text.begin(),
                            [](unsigned char c) { return char(std::tolower(c)); });
     return text;
-}
-
-// Opening every installed driver costs start-up time (each probes for its hardware): when the
-// device is named after a driver the loader knows by file name, ask it for that driver only
-// (VK_LOADER_DRIVERS_SELECT, loader 1.3.234 and later), unless the user chose drivers already.
-void selectDriversFor(const std::optional<std::string>& choice) {
-    if (!choice || std::getenv("VK_DRIVER_FILES") || std::getenv("VK_ICD_FILENAMES") ||
-        std::getenv("VK_LOADER_DRIVERS_SELECT"))
-        return;
-    const std::string name = lowercase(*choice);
-    const std::pair<const char*, const char*> drivers[] = {
-        {"llvmpipe", "*lvp*"}, {"lavapipe", "*lvp*"}, {"radv", "*radeon*"}, {"amd", "*radeon*"},
-        {"intel", "*intel*"},  {"nvidia", "*nvidia*"}};
-    for (const auto& [part, files] : drivers)
-        if (name.find(part) != std::string::npos) {
-            ::setenv("VK_LOADER_DRIVERS_SELECT", files, 0);
-            return;
-        }
 }
 
 vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationLog* log,
@@ -280,7 +263,7 @@ std::string loaderVersion() {
 }
 
 DeviceInfo chosenDevice(const std::optional<std::string>& choice) {
-    selectDriversFor(choice);
+    selectDrivers(choice);
     const vk::raii::Context loader;
     const vk::raii::Instance instance = createInstance(loader, nullptr, ValidationLevel::off);
     const std::uint32_t index = chooseDevice(instance, choice, vk::raii::SurfaceKHR(nullptr));
@@ -288,7 +271,7 @@ DeviceInfo chosenDevice(const std::optional<std::string>& choice) {
 }
 
 Context::Context(const ContextOptions& options)
-    : log((selectDriversFor(options.device),
+    : log((selectDrivers(options.device),
            options.validation != ValidationLevel::off ? std::make_unique<ValidationLog>() : nullptr)),
       instance(createInstance(loader, log.get(), options.validation,
                               options.window ? options.window->instanceExtensions
