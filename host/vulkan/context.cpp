@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <array>
-#include <cctype>
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
@@ -75,12 +74,6 @@ constexpr std::array thoroughChecks{
     vk::ValidationFeatureEnableEXT::eGpuAssistedReserveBindingSlot,
     vk::ValidationFeatureEnableEXT::eBestPractices,
 };
-
-std::string lowercase(std::string text) {
-    std::ranges::transform(text, text.begin(),
-                           [](unsigned char c) { return char(std::tolower(c)); });
-    return text;
-}
 
 vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationLog* log,
                                   ValidationLevel level,

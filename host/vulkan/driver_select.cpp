@@ -8,13 +8,13 @@
 
 namespace rt::vulkan {
 
-namespace {
-
 std::string lowercase(std::string text) {
     std::ranges::transform(text, text.begin(),
                            [](unsigned char c) { return char(std::tolower(c)); });
     return text;
 }
+
+namespace {
 
 // The manifests of Mesa's and AMD's Vulkan drivers for hardware: each opens a DRM device.
 constexpr const char* drmDrivers =

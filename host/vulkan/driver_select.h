@@ -22,6 +22,9 @@ struct DriverSelection {
 DriverSelection driverSelection(const std::optional<std::string>& choice, bool userChose,
                                 bool drmNodes);
 
+// A --device name as both it and context.cpp's chooseDevice match it: without regard to case.
+std::string lowercase(std::string text);
+
 // Whether `dri` holds a DRM device (a card* or renderD* node).
 bool hasDrmNodes(const std::filesystem::path& dri = "/dev/dri");
 
