@@ -25,8 +25,7 @@ PrimaryCells buildPrimaryCells(std::span<const Box> boxes, int width, int height
     PrimaryCells cells;
     if (boxes.empty() || width <= 0 || height <= 0) return cells;
     // A cell covers the sample positions of its pixels, [x - 0.5, x + 0.5] each.
-    const auto columns = std::uint32_t((width + RT_CELL_SIZE - 1) / RT_CELL_SIZE);
-    const auto rows = std::uint32_t((height + RT_CELL_SIZE - 1) / RT_CELL_SIZE);
+    const std::uint32_t columns = cellsAcross(width), rows = cellsAcross(height);
     // The table alone may be over the limit (a large image): then nothing is counted either.
     std::size_t total = std::size_t(columns) * rows + 1;
     if (total > maxCellEntries) return cells;

@@ -20,6 +20,11 @@ struct PrimaryCells {
     std::vector<gpu::GpuCellEntry> entries;  // shaders/layout.h's table, then the lists
 };
 
+// The cells across `pixels` (a width or a height): the last may be part of one.
+inline std::uint32_t cellsAcross(int pixels) {
+    return std::uint32_t((pixels + RT_CELL_SIZE - 1) / RT_CELL_SIZE);
+}
+
 // A table and its lists hold at most this many entries (8 bytes each, 16 MiB): beyond, none is
 // built.
 inline constexpr std::size_t maxCellEntries = std::size_t(1) << 21;

@@ -21,8 +21,8 @@ std::uint64_t accelerationBytes(const Scene& scene, Accel accel) {
     const std::uint64_t n = scene.spheres.size();
     if (!usesBvh(n, accel)) return 0;
     const std::uint64_t tree = (2 * n - 1) * sizeof(gpu::GpuNode) + 4 * n + 2 * 48 * n;
-    const std::uint64_t cells = ((std::uint64_t(scene.width) + RT_CELL_SIZE - 1) / RT_CELL_SIZE) *
-                                ((std::uint64_t(scene.height) + RT_CELL_SIZE - 1) / RT_CELL_SIZE);
+    const std::uint64_t cells =
+        std::uint64_t(cellsAcross(scene.width)) * cellsAcross(scene.height);
     if (accel == Accel::bvh || cells + 1 > maxCellEntries) return tree;
     const std::uint64_t table = std::min<std::uint64_t>(cells + 1 + n * cells, maxCellEntries);
     return tree + table * sizeof(gpu::GpuCellEntry) + 4 * cells + 16 * n;
