@@ -1,6 +1,8 @@
 // host/vulkan/driver_select.cpp: which drivers the loader is asked to open.
 #include "vulkan/driver_select.h"
 
+#include "support.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -52,6 +54,23 @@ TEST(DriverSelect, ADrmDeviceIsACardOrARenderNode) {
     std::ofstream(folder / "card0").put('\0');
     EXPECT_TRUE(hasDrmNodes(folder));
     std::filesystem::remove_all(folder);
+}
+
+// The loader notes each driver it leaves closed, as a warning, through the validation layer's
+// messenger: drivers the program left closed (--device, or no DRM device) are no fault of its,
+// and --validate passes. Run without the tests' own VK_DRIVER_FILES, so the program chooses.
+TEST(DriverSelect, DriversLeftClosedAreNoValidationMessage) {
+    const test::TemporaryDirectory directory;
+    const std::string scene = (test::sourceDirectory() / "scenes/codermind.txt").string();
+    const std::vector<std::string> unset{"VK_DRIVER_FILES", "VK_ICD_FILENAMES"};
+    for (const std::vector<std::string>& device :
+         {std::vector<std::string>{"--device", "llvmpipe"}, std::vector<std::string>{}}) {
+        std::vector<std::string> arguments{scene, (directory / "out.tga").string(), "--validate"};
+        arguments.insert(arguments.end(), device.begin(), device.end());
+        const auto result = test::runRaytrace(arguments, {}, unset);
+        EXPECT_EQ(result.exitCode, 0) << result.err;
+        EXPECT_EQ(result.err.find("vulkan validation"), std::string::npos) << result.err;
+    }
 }
 
 }  // namespace

@@ -32,7 +32,13 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT 
     // The loader, not the validation layer, says so of layers the user enabled through
     // VK_INSTANCE_LAYERS (the fault-injection layer of the tests, docs/reliability.md): a
     // choice made on purpose, not a fault of this program's.
-    if (std::string_view(data->pMessage).starts_with("env var 'VK_INSTANCE_LAYERS' defined and adding layers"))
+    const std::string_view text(data->pMessage);
+    if (text.starts_with("env var 'VK_INSTANCE_LAYERS' defined and adding layers")) return VK_FALSE;
+    // Nor of drivers left closed through VK_LOADER_DRIVERS_SELECT or _DISABLE, by the user or by
+    // this program (host/vulkan/driver_select.h: --device, or a machine without DRM devices).
+    if (text.starts_with("Driver \"") &&
+        (text.find("ignored because it was disabled by env var 'VK_LOADER_DRIVERS_DISABLE'") != text.npos ||
+         text.find("ignored because not selected by env var 'VK_LOADER_DRIVERS_SELECT'") != text.npos))
         return VK_FALSE;
     const char* level =
         severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning";
