@@ -62,9 +62,41 @@ RT_SHARED uvec2 tileCell(uint index) {
 #define RT_SPEC_SAMPLE_SPREAD 3  // the sums keep low and high: adaptive sampling's kernel
 #define RT_SPEC_CELL_COLUMNS 4   // primary rays' cells across and down the image: 0 for none
 #define RT_SPEC_CELL_ROWS 5
+#define RT_SPEC_LIGHT_CELLS 6    // shadow rays' cells across a face of each light's cube: 0 for none
+#define RT_SPEC_LIGHT_TABLE 7    // where in the cells' texels the shadow rays' table starts
+#define RT_SPEC_LIGHT_MARGIN 8   // the widest margin of a shadow ray the lists were built for
 
 // A cell of the primary rays' lists is this many pixels a side (host/accel/primary_cells.h).
 #define RT_CELL_SIZE 8
+
+// Shadow rays' candidate lists (host/accel/light_cells.h): the cell of light `light`'s cube that
+// holds direction d from the light (d != 0), `across` x `across` cells a face, faces +x, -x, +y,
+// -y, +z, -z; an index into the lights' table. Written once, so both twins take the same list.
+RT_SHARED uint lightCellOf(uint light, vec3 d, uint across) {
+    const float ax = d.x < 0.0f ? -d.x : d.x;
+    const float ay = d.y < 0.0f ? -d.y : d.y;
+    const float az = d.z < 0.0f ? -d.z : d.z;
+    uint face = 4u;
+    float major = az, a = d.x, b = d.y;
+    if (ax >= ay && ax >= az) {
+        face = 0u;
+        major = ax;
+        a = d.y;
+        b = d.z;
+    } else if (ay >= az) {
+        face = 2u;
+        major = ay;
+        a = d.z;
+        b = d.x;
+    }
+    if ((face == 0u ? d.x : face == 2u ? d.y : d.z) < 0.0f) face += 1u;
+    const float scale = 0.5f * float(across);
+    const float column = (a / major + 1.0f) * scale, row = (b / major + 1.0f) * scale;
+    const float last = float(across - 1u);
+    const uint x = uint(column < 0.0f ? 0.0f : column > last ? last : column);
+    const uint y = uint(row < 0.0f ? 0.0f : row > last ? last : row);
+    return ((light * 6u + face) * across + y) * across + x;
+}
 
 // What a dispatch does with its sample (PushConstants::sampleFlags).
 #define RT_SAMPLE_FIRST 1u      // the item's first sample (or chunk of them): its sum starts here
@@ -176,7 +208,9 @@ RT_STRUCT64(GpuLightF64) {
 // first columns x rows + 1 entries are the table, entry c's `sphere` where cell c's list
 // starts (and entry c + 1's where it ends); then the lists, each the spheres whose box covers
 // the cell, by the near z of their box (the start plane's frame), nearest first. 8 bytes, not
-// 16: a texel buffer's elements are packed.
+// 16: a texel buffer's elements are packed. Shadow rays' lists (host/accel/light_cells.h) follow
+// in the same texels, a table of lights x 6 x across^2 + 1 entries from RT_SPEC_LIGHT_TABLE on,
+// then their lists, each by the distance of its boxes from the light (in nearZ), nearest first.
 struct GpuCellEntry {
     uint sphere;
     float nearZ;

@@ -252,16 +252,20 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
 // its outside (the light is on the outer side of the normal), so it cannot be met again.
 // A blocker clear of the margins settles it; otherwise a blocker within them, or one that could
 // be, leaves the answer in doubt (whatever order the spheres come in).
-bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leaving, bool uncertain,
-              out bool doubt) {
+// The ray walks its light's list where the scene has them (lightList): as far as the boxes lie
+// within the light's distance, its margins at both ends and a little for the rounding.
+bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leaving, uint light,
+              vec3 fromLight, bool uncertain, out bool doubt) {
     doubt = false;
     bool blocked = false;
     const BoxGrowth growth = rayGrowth(shadowRay, uncertain);
     const float margin = widestMargin(growth);
     const vec3 origin = vec3(shadowRay.origin), inverseDir = walkInverse(vec3(shadowRay.dir));
-    uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, origin, inverseDir, -margin, float(lightDistance) + margin,
-                               growth, first, count)) {
+    uint node = 0u, end = 0u, first, count;
+    const bool lists = lightList(light, fromLight, margin, node, end);
+    precise float reach = (float(lightDistance) + 2.0 * margin) * 1.0001;
+    while (spend() && nextBlockers(lists, node, end, reach, origin, inverseDir, -margin,
+                                   float(lightDistance) + margin, growth, first, count)) {
         for (uint k = first; spend() && k < first + count; ++k) {
             if (int(k) == leaving) continue;
             RootsR roots;
@@ -310,8 +314,8 @@ VEC3 directLight(VEC3 point, REAL pointError, VEC3 n, REAL nError, int sphere, M
         const RayR shadowRay = RayR(point, lightDir, pointError, dirError);
         bool doubt;
         const bool shadowed =
-            occluded(shadowRay, lightDistance, toLightError + u * lightDistance, sphere, uncertain,
-                     doubt);
+            occluded(shadowRay, lightDistance, toLightError + u * lightDistance, sphere, j,
+                     -vec3(toLight), uncertain, doubt);
         if (doubt && strongest * REAL(255) >= REAL(1)) uncertain = true;
         if (!shadowed) {
             precise REAL lambert = dotR(lightDir, n) * coef;

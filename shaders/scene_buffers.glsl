@@ -12,6 +12,11 @@ layout(constant_id = RT_SPEC_NODE_COUNT) const uint NODE_COUNT = 0u;
 // Primary rays' cells across and down the image (host/accel/primary_cells.h): 0 for none.
 layout(constant_id = RT_SPEC_CELL_COLUMNS) const uint CELL_COLUMNS = 0u;
 layout(constant_id = RT_SPEC_CELL_ROWS) const uint CELL_ROWS = 0u;
+// Shadow rays' cells across a face of each light's cube (host/accel/light_cells.h): 0 for none;
+// where their table starts among the cells' texels, and the widest margin they hold.
+layout(constant_id = RT_SPEC_LIGHT_CELLS) const uint LIGHT_CELLS = 0u;
+layout(constant_id = RT_SPEC_LIGHT_TABLE) const uint LIGHT_TABLE = 0u;
+layout(constant_id = RT_SPEC_LIGHT_MARGIN) const float LIGHT_MARGIN = 0.0;
 // Whether the sums keep their samples' spread (adaptive sampling asks whether they agree): a
 // constant, so that a fixed grid's kernel has no code for it (lavapipe 22.3 runs both sides of
 // every branch).

@@ -81,7 +81,9 @@ void closestSphere(Ray r, bool primary, inout float t, out int closest) {
 #endif
 }
 
-bool inShadow(Ray lightRay, float t) {
+// Where the scene has shadow rays' lists, the ray walks its light's (light j's, seen from it
+// along fromLight) as far as the boxes lie within t of the light.
+bool inShadow(Ray lightRay, float t, uint light, vec3 fromLight) {
     if (NODE_COUNT == 0u) {  // as closestSphere's loop without a tree
         for (uint k = 0u; spend() && k < SPHERE_COUNT; ++k)
             if (hitSphere(lightRay, sphereAt(k), t)) return true;
@@ -89,8 +91,11 @@ bool inShadow(Ray lightRay, float t) {
     }
 #ifndef RT_WITHOUT_TREE
     const vec3 inverseDir = walkInverse(lightRay.dir);
-    uint node = 0u, first, count;
-    while (spend() && nextLeaf(node, lightRay.start, inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count))
+    uint node = 0u, end = 0u, first, count;
+    const bool lists = lightList(light, fromLight, 0.0, node, end);
+    precise float reach = t * 1.0001;
+    while (spend() && nextBlockers(lists, node, end, reach, lightRay.start, inverseDir,
+                                   RT_SEED_EPSILON, t, noGrowth(), first, count))
         for (uint k = first; spend() && k < first + count; ++k)
             if (hitSphere(lightRay, sphereAt(k), t)) return true;
 #endif
@@ -125,7 +130,7 @@ vec3 traceSeed(vec2 pixel) {
             precise float tLight = sqrt(dotSeed(dist, dist));
             if (tLight <= 0.0) continue;
             Ray lightRay = Ray(newStart, (1.0 / tLight) * dist);
-            if (!inShadow(lightRay, tLight)) {
+            if (!inShadow(lightRay, tLight, j, -dist)) {
                 precise float lambert = dotSeed(lightRay.dir, n) * coef;
                 colour += lambert * current.intensity * currentMat.diffuse;
             }

@@ -150,6 +150,36 @@ bool nextCandidate(inout uint entry, uint end, float originZ, float margin, floa
     return true;
 }
 
+// Shadow rays' candidate lists (host/accel/light_cells.h): the entries [entry, end) of the list
+// of light `light`'s cell that holds `fromLight`, the direction from the light to the ray's
+// origin. False where the scene has no lists, or the ray's margin is wider than they hold, or
+// the origin is the light: the ray walks the tree then.
+bool lightList(uint light, vec3 fromLight, float margin, out uint entry, out uint end) {
+    entry = 0u;
+    end = 0u;
+#ifndef RT_WITHOUT_TREE
+    if (LIGHT_CELLS == 0u || margin > LIGHT_MARGIN || fromLight == vec3(0.0)) return false;
+    const uint c = LIGHT_TABLE + lightCellOf(light, fromLight, LIGHT_CELLS);
+    entry = cellAt(c).sphere;
+    end = cellAt(c + 1u).sphere;
+    return true;
+#else
+    return false;
+#endif
+}
+
+// The spheres a shadow ray to a light `reach` away (with its margins) must be tested against:
+// its light's list where lightList gave one (`lists`, with its `end`), as far as the boxes lie
+// within reach of the light; the tree (nextLeaf) otherwise.
+bool nextBlockers(bool lists, inout uint node, uint end, float reach, vec3 origin,
+                  vec3 inverseDir, float low, float high, BoxGrowth growth, out uint first,
+                  out uint count) {
+#ifndef RT_WITHOUT_TREE
+    if (lists) return nextCandidate(node, end, 0.0, 0.0, reach, first, count);
+#endif
+    return nextLeaf(node, origin, inverseDir, low, high, growth, first, count);
+}
+
 // What a closest-hit query walks: a primary ray its cell's list where the scene has lists
 // (`cells`, with cellList's `end`), any other ray the tree (nextLeaf).
 bool nextSpheres(bool cells, inout uint node, uint end, vec3 origin, vec3 inverseDir, float low,

@@ -22,6 +22,7 @@ add_executable(raytrace_tests
   install_test.cpp
   keys_test.cpp
   letterbox_test.cpp
+  light_cells_test.cpp
   merge_rounds_test.cpp
   parity_test.cpp
   parse_test.cpp

@@ -1,6 +1,6 @@
 // host/scene/acceleration.cpp with the kernels' walks (shaders/traversal.glsl and its CPU twin):
-// with a BVH or without, every method gives the same bytes on both backends, and the same
-// pixels are in doubt.
+// with a BVH or without, and with the primary and shadow rays' lists (--accel cells) or without,
+// every method gives the same bytes on both backends, and the same pixels are in doubt.
 #include "base/errors.h"
 #include "scene/acceleration.h"
 #include "scene/random_scene.h"
@@ -50,15 +50,15 @@ TEST_P(SameWithAndWithoutBvh, EveryMethodOnBothBackends) {
         const Image gpuBrute =
             test::gpu().render(scene, {.method = method, .accel = Accel::none}, report);
         EXPECT_EQ(cpuBvh, brute) << name << ": the CPU's BVH changed the image";
-        EXPECT_EQ(cpuCells, brute) << name << ": the CPU's primary cells changed the image";
+        EXPECT_EQ(cpuCells, brute) << name << ": the CPU's primary and shadow lists changed the image";
         // The walk's boxes grow only as far as each one's own reach needs, yet every pixel's
-        // doubt is the same as when every sphere is tested; so with primary rays' lists.
+        // doubt is the same as when every sphere is tested; so with primary and shadow rays' lists.
         EXPECT_EQ(bvhReport.tally.uncertain, bruteReport.tally.uncertain) << name;
         EXPECT_EQ(bvhReport.tally.traced64, bruteReport.tally.traced64) << name;
         EXPECT_EQ(cellsReport.tally.uncertain, bruteReport.tally.uncertain) << name;
         EXPECT_EQ(cellsReport.tally.traced64, bruteReport.tally.traced64) << name;
         test::expectParity(gpuBvh, cpuBvh, name + " with a BVH");
-        test::expectParity(gpuCells, cpuCells, name + " with primary cells");
+        test::expectParity(gpuCells, cpuCells, name + " with primary and shadow lists");
         test::expectParity(gpuBrute, brute, name + " without");
     }
 }
@@ -99,6 +99,14 @@ TEST(Acceleration, StatsSayWhichAndWhy) {
     // sphere whose box covers the image); with --accel bvh they walk the tree.
     EXPECT_NE(automatic.find("; primary rays by lists over 1 x 1 cells, "), std::string::npos);
     EXPECT_EQ(describeAcceleration(prepareSeed(many, Accel::bvh), Accel::bvh).find("primary"),
+              std::string::npos);
+    // And shadow rays their light's lists, 23 cells across each face of its cube for 64 spheres
+    // (lightCellsAcross), or with --accel bvh the tree.
+    const std::string lights = std::to_string(many.lights.size());
+    EXPECT_NE(automatic.find("; shadow rays by lists over " + lights + " x 6 x 23 x 23 cells, "),
+              std::string::npos)
+        << automatic;
+    EXPECT_EQ(describeAcceleration(prepareSeed(many, Accel::bvh), Accel::bvh).find("shadow"),
               std::string::npos);
 }
 

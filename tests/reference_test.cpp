@@ -75,7 +75,8 @@ TEST(Reference, ASphereAcrossAGapOfAFewHundredthsCastsItsContactShadow) {
     bool doubt = false;
     // The point lies on sphere 0, which the shadow ray leaves; sphere 1 blocks it between
     // t = 0.05 and t = 0.09.
-    EXPECT_TRUE(Exact::occluded(g.scene, shadowRay, distance, 0, 0, false, doubt));
+    EXPECT_TRUE(Exact::occluded(g.scene, shadowRay, distance, 0, 0, 0,
+                                glm::vec3(g.point - g.light), false, doubt));
     EXPECT_FALSE(doubt);
     // The tutorial ignores both roots, being within t = 0.1 of the point: its light leaks.
     float t = float(distance);

@@ -60,6 +60,15 @@ TEST(RenderMemory, CountsTheTreeAndThePrimaryCellsOfTwoVariants) {
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::bvh) - few, 2 * tree);
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::cells) - few,
               2 * (tree + cells));
+    // Two lights add their lists: 2 x 6 x 8 x 8 cells (7 spheres), every sphere in every cell
+    // at most, twice (they are copied after the primary lists, which then count twice too);
+    // their counts and fill marks, and a span for each light, sphere and face.
+    scene.lights.resize(2);
+    const std::uint64_t shadows = 2 * (769 + 7 * 768) * 8 + 2 * 4 * 768 + 2 * 6 * 7 * 40;
+    EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::cells) - few,
+              2 * (tree + cells + (4801 + 7 * 4800) * 8 + shadows) +
+                  2 * (sizeof(Light) + sizeof(gpu::GpuLight)));  // and the lights themselves
+    scene.lights.clear();
     // The table stops at maxCellEntries, and an image whose heads alone exceed it gets none.
     scene.spheres.resize(70000);
     const auto many = renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::none);

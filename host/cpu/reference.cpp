@@ -171,15 +171,18 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool pri
 
 template <class Real>
 bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
-                               Real distanceError, int leaving, bool uncertain, bool& doubt) {
+                               Real distanceError, int leaving, std::uint32_t light,
+                               glm::vec3 fromLight, bool uncertain, bool& doubt) {
     doubt = false;
     bool blocked = false;
     const BoxGrowth growth = rayGrowth(scene, shadowRay, uncertain);
     const float margin = widestMargin(growth);
     const glm::vec3 origin(shadowRay.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(shadowRay.dir));
-    std::uint32_t node = 0, first, count;
-    while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
-                    -margin, float(lightDistance) + margin, growth, first, count)) {
+    std::uint32_t node = 0, end = 0, first, count;
+    const bool lists = lightList(scene, light, fromLight, margin, node, end);
+    const float reach = (float(lightDistance) + 2.0f * margin) * 1.0001f;
+    while (nextBlockers(scene, lists, node, end, reach, origin, inverseDir, -margin,
+                        float(lightDistance) + margin, growth, first, count)) {
         for (std::uint32_t k = first; k < first + count; ++k) {
             if (int(k) == leaving) continue;
             RootsR roots;
@@ -219,7 +222,8 @@ auto Reference<Real>::directLight(const Buffers& scene, Vec3 point, Real pointEr
                                   Real& colourError, bool& uncertain) -> Vec3 {
     const Real u = roundoff;
     Vec3 colour(Real(0));
-    for (const Light& light : scene.lights) {
+    for (std::uint32_t j = 0; j < scene.lights.size(); ++j) {
+        const Light& light = scene.lights[j];
         const Vec3 toLight = light.position - point;
         if (dotR(n, toLight) <= Real(0)) continue;
         const Real lightDistance = std::sqrt(dotR(toLight, toLight));
@@ -230,7 +234,8 @@ auto Reference<Real>::directLight(const Buffers& scene, Vec3 point, Real pointEr
         const RayR shadowRay{point, lightDir, pointError, dirError};
         bool doubt;
         const bool shadowed = occluded(scene, shadowRay, lightDistance,
-                                       toLightError + u * lightDistance, sphere, uncertain, doubt);
+                                       toLightError + u * lightDistance, sphere, j,
+                                       -glm::vec3(toLight), uncertain, doubt);
         if (doubt && strongest * Real(255) >= Real(1)) uncertain = true;
         if (!shadowed) {
             const Real lambert = dotR(lightDir, n) * coef;

@@ -72,7 +72,8 @@ struct Reference {
                            bool leavingInside, bool uncertain, bool doubtCounts,
                            bool untilUncertain, HitR& hit, bool& doubt);
     static bool occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
-                         Real distanceError, int leaving, bool uncertain, bool& doubt);
+                         Real distanceError, int leaving, std::uint32_t light,
+                         glm::vec3 fromLight, bool uncertain, bool& doubt);
     static Real maxChannel(Vec3 c);
     static Vec3 directLight(const Buffers& scene, Vec3 point, Real pointError, Vec3 n,
                             Real nError, int sphere, const Material& m, Real coef,

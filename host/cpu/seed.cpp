@@ -65,16 +65,19 @@ void closestSphere(const SceneBuffers& scene, const Ray& r, bool primary, float&
     }
 }
 
-bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t) {
+bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t, std::uint32_t light,
+              glm::vec3 fromLight) {
     if (scene.nodes.empty()) {  // as closestSphere's loop without a tree
         for (const gpu::GpuSphere& s : scene.spheres)
             if (hitSphere(lightRay, s, t)) return true;
         return false;
     }
     const glm::vec3 inverseDir = walkInverse(scene.nodes, lightRay.dir);
-    std::uint32_t node = 0, first, count;
-    while (nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, lightRay.start,
-                    inverseDir, RT_SEED_EPSILON, t, noGrowth(), first, count))
+    std::uint32_t node = 0, end = 0, first, count;
+    const bool lists = lightList(scene, light, fromLight, 0.0f, node, end);
+    const float reach = t * 1.0001f;
+    while (nextBlockers(scene, lists, node, end, reach, lightRay.start, inverseDir, RT_SEED_EPSILON,
+                        t, noGrowth(), first, count))
         for (std::uint32_t k = first; k < first + count; ++k)
             if (hitSphere(lightRay, scene.spheres[k], t)) return true;
     return false;
@@ -100,13 +103,14 @@ bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t) {
         n = temp * n;
 
         const gpu::GpuMaterial& currentMat = scene.materials[hit.materialId];
-        for (const gpu::GpuLight& current : scene.lights) {
+        for (std::uint32_t j = 0; j < scene.lights.size(); ++j) {
+            const gpu::GpuLight& current = scene.lights[j];
             const glm::vec3 dist = current.position - newStart;
             if (dotSeed(n, dist) <= 0.0f) continue;
             const float tLight = std::sqrt(dotSeed(dist, dist));
             if (tLight <= 0.0f) continue;
             const Ray lightRay{newStart, (1.0f / tLight) * dist};
-            if (!inShadow(scene, lightRay, tLight)) {
+            if (!inShadow(scene, lightRay, tLight, j, -dist)) {
                 const float lambert = dotSeed(lightRay.dir, n) * coef;
                 colour += lambert * current.intensity * currentMat.diffuse;
             }

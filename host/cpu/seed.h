@@ -19,7 +19,8 @@ float dotSeed(glm::vec3 a, glm::vec3 b);
 void seedRoot(const Ray& r, const gpu::GpuSphere& s, float& root);
 bool hitSphere(const Ray& r, const gpu::GpuSphere& s, float& t);
 void closestSphere(const SceneBuffers& scene, const Ray& r, bool primary, float& t, int& closest);
-bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t);
+bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t, std::uint32_t light,
+              glm::vec3 fromLight);
 glm::vec3 traceSeed(const SceneBuffers& scene, glm::vec2 pixel);
 
 }  // namespace rt::cpu

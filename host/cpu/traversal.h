@@ -117,6 +117,29 @@ inline bool nextCandidate(std::span<const gpu::GpuCellEntry> cells, std::uint32_
     return true;
 }
 
+// Shadow rays' candidate lists (host/accel/light_cells.h): false where the scene has none, the
+// ray's margin is wider than they hold, or the origin is the light.
+template <class Buffers>
+bool lightList(const Buffers& scene, std::uint32_t light, glm::vec3 fromLight, float margin,
+               std::uint32_t& entry, std::uint32_t& end) {
+    entry = end = 0;
+    if (scene.lightCells == 0 || margin > scene.lightMargin || fromLight == glm::vec3(0.0f))
+        return false;
+    const std::uint32_t c = scene.lightTable + gpu::lightCellOf(light, fromLight, scene.lightCells);
+    entry = scene.cells[c].sphere;
+    end = scene.cells[c + 1].sphere;
+    return true;
+}
+
+template <class Buffers>
+bool nextBlockers(const Buffers& scene, bool lists, std::uint32_t& node, std::uint32_t end,
+                  float reach, glm::vec3 origin, glm::vec3 inverseDir, float low, float high,
+                  BoxGrowth growth, std::uint32_t& first, std::uint32_t& count) {
+    if (lists) return nextCandidate(scene.cells, node, end, 0.0f, 0.0f, reach, first, count);
+    return nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir, low,
+                    high, growth, first, count);
+}
+
 template <class Buffers>
 bool nextSpheres(const Buffers& scene, bool cells, std::uint32_t& node, std::uint32_t end,
                  glm::vec3 origin, glm::vec3 inverseDir, float low, float high, BoxGrowth growth,

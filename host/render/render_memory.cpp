@@ -1,5 +1,6 @@
 #include "render/render_memory.h"
 
+#include "accel/light_cells.h"
 #include "accel/primary_cells.h"
 #include "base/errors.h"
 #include "layout.h"
@@ -16,16 +17,22 @@ namespace {
 // One variant's tree and primary rays' lists (host/scene/acceleration.cpp), at most: a tree of
 // 2n - 1 nodes over n spheres, its order of them and the two copies of their boxes it is built
 // from (48 bytes each); the lists' table of at most maxCellEntries entries, and the counts and
-// spans buildPrimaryCells keeps while it fills them, unless the table's heads alone are over.
+// spans buildPrimaryCells keeps while it fills them, unless the table's heads alone are over;
+// and the shadow rays' lists (lightCellsBytes), copied after the primary rays' into one array
+// (so the primary table once more).
 std::uint64_t accelerationBytes(const Scene& scene, Accel accel) {
     const std::uint64_t n = scene.spheres.size();
     if (!usesBvh(n, accel)) return 0;
     const std::uint64_t tree = (2 * n - 1) * sizeof(gpu::GpuNode) + 4 * n + 2 * 48 * n;
     const std::uint64_t cells =
         std::uint64_t(cellsAcross(scene.width)) * cellsAcross(scene.height);
-    if (accel == Accel::bvh || cells + 1 > maxCellEntries) return tree;
+    if (accel == Accel::bvh) return tree;
+    const std::uint64_t shadows =
+        lightCellsBytes(scene.lights.size(), n, lightCellsAcross(n), maxCellEntries);
+    if (cells + 1 > maxCellEntries) return tree + shadows;
     const std::uint64_t table = std::min<std::uint64_t>(cells + 1 + n * cells, maxCellEntries);
-    return tree + table * sizeof(gpu::GpuCellEntry) + 4 * cells + 16 * n;
+    const std::uint64_t copies = shadows == 0 ? 1 : 2;
+    return tree + copies * table * sizeof(gpu::GpuCellEntry) + 4 * cells + 16 * n + shadows;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "accel/bvh.h"
 #include "accel/float_bounds.h"
+#include "accel/light_cells.h"
 #include "accel/primary_cells.h"
 #include "layout.h"
 
@@ -55,6 +56,14 @@ double primaryPad(Variant variant, const SceneBuffersOf<Real>& buffers) {
     return 1 + 1.01 * RT_ERROR_MARGIN * 16 * u * reach;
 }
 
+// The widest margin of a shadow ray that may walk the lights' lists: 2^10 roundoffs of the
+// scene's extent, above what a ray with a small error of its own is grown by (shaders/
+// reference.glsl's rayGrowth: 16 u (|origin| + extent) and its origin's error). A shadow ray's
+// float segment runs within 3 margins (the box's margin and the segment's ends beyond the point
+// and the light) plus its direction's rounding of the exact one from the light, which the pad
+// (four of these margins) holds.
+double lightMarginOf(const SceneExtent& e) { return 0x1p-14 * (e.magnitude + e.size); }
+
 }  // namespace
 
 bool usesBvh(std::size_t sphereCount, Accel accel) {
@@ -96,6 +105,8 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
     buffers.sceneExtent = floatAbove(extent.size);
     buffers.nodes.clear();
     buffers.cellColumns = buffers.cellRows = 0;
+    buffers.lightCells = buffers.lightTable = 0;
+    buffers.lightMargin = 0;
     buffers.cells.clear();
     if (!usesBvh(buffers.spheres.size(), accel)) return;
 
@@ -115,6 +126,20 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
         buffers.cellColumns = cells.columns;
         buffers.cellRows = cells.rows;
         buffers.cells = std::move(cells.entries);
+        std::vector<glm::dvec3> lights;
+        for (const auto& l : buffers.lights) lights.push_back(glm::dvec3(l.position));
+        const double margin = floatBelow(lightMarginOf(extent));
+        LightCells shadows;  // fewer cells a face where many lights' lists would be too many
+        for (std::uint32_t across = lightCellsAcross(ordered.size()); across >= 8 && shadows.across == 0;
+             across /= 2)
+            shadows = buildLightCells(ordered, lights, 4 * margin, across, buffers.cells.size(),
+                                      maxCellEntries);
+        if (shadows.across != 0) {
+            buffers.lightCells = shadows.across;
+            buffers.lightTable = std::uint32_t(buffers.cells.size());
+            buffers.lightMargin = float(margin);
+            buffers.cells.insert(buffers.cells.end(), shadows.entries.begin(), shadows.entries.end());
+        }
     }
     for (const BvhNode& n : bvh.nodes)
         buffers.nodes.push_back({
@@ -134,13 +159,21 @@ std::string describeAcceleration(const SceneBuffersOf<Real>& buffers, Accel aske
     if (buffers.nodes.empty())
         return "accel: none, every ray tests all " + std::to_string(buffers.spheres.size()) +
                " spheres" + why;
+    const std::size_t primaryEnd = buffers.lightCells == 0 ? buffers.cells.size() : buffers.lightTable;
     const std::size_t table = std::size_t(buffers.cellColumns) * buffers.cellRows + 1;
-    const std::string cells =
+    std::string cells =
         buffers.cellColumns == 0
             ? ""
             : "; primary rays by lists over " + std::to_string(buffers.cellColumns) + " x " +
                   std::to_string(buffers.cellRows) + " cells, " +
-                  std::to_string(buffers.cells.size() - table) + " entries";
+                  std::to_string(primaryEnd - table) + " entries";
+    if (buffers.lightCells != 0) {
+        const std::size_t across = buffers.lightCells;
+        const std::size_t lightTable = buffers.lights.size() * 6 * across * across + 1;
+        cells += "; shadow rays by lists over " + std::to_string(buffers.lights.size()) +
+                 " x 6 x " + std::to_string(across) + " x " + std::to_string(across) + " cells, " +
+                 std::to_string(buffers.cells.size() - primaryEnd - lightTable) + " entries";
+    }
     return "accel: bvh of " + std::to_string(buffers.nodes.size()) + " nodes over " +
            std::to_string(buffers.spheres.size()) + " spheres" + why + cells;
 }

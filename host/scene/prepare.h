@@ -43,6 +43,11 @@ struct SceneBuffersOf {
     // Primary rays' candidate lists over the image's cells (host/accel/primary_cells.h), or none
     // (cellColumns 0): primary rays then walk the tree too, or test every sphere.
     std::uint32_t cellColumns = 0, cellRows = 0;
+    // After them in the same entries, shadow rays' lists over each light's cube of directions
+    // (host/accel/light_cells.h), or none (lightCells 0): shadow rays then walk the tree. Their
+    // table starts at lightTable; a shadow ray whose margin exceeds lightMargin walks the tree.
+    std::uint32_t lightCells = 0, lightTable = 0;
+    float lightMargin = 0;
     std::vector<gpu::GpuCellEntry> cells;
     float sceneExtent = 0;  // the diagonal of the scene's bounds and of the start rectangle
 };
@@ -51,10 +56,11 @@ using SceneBuffers = SceneBuffersOf<float>;
 using SceneBuffers64 = SceneBuffersOf<double>;
 
 enum class Accel {
-    automatic,  // a BVH and primary cells when the scene has enough spheres for them to pay
+    automatic,  // a BVH and cells when the scene has enough spheres for them to pay
     none,       // test every sphere
     bvh,        // a BVH for every ray, primary rays too
     cells,      // a BVH, and candidate lists for primary rays (host/accel/primary_cells.h)
+                // and for shadow rays (host/accel/light_cells.h)
 };
 
 inline const char* accelName(Accel accel) {

@@ -35,7 +35,7 @@ struct TexelBuffer {
 // A prepared scene's buffers of one variant on the device, as texel buffers: made once an
 // image, however many bands and passes trace it.
 struct SceneTexels {
-    // `withCells`: the device reads the primary rays' lists (cellsFit); else they stay here.
+    // `withCells`: the device reads the primary and shadow rays' lists (cellsFit); else they stay here.
     template <class Real>
     SceneTexels(const Context& context, const SceneBuffersOf<Real>& scene, bool withCells) try
         : spheres(context, scene.spheres, sceneFormat<Real>),

@@ -42,7 +42,8 @@ public:
     const TracePipeline& pipelineFor(KernelConstants constants, bool sampleLoop,
                                      RenderReport& report) {
         const KernelBuild build{.sampleLoop = sampleLoop,
-                                .tree = constants.nodes != 0 || constants.cellColumns != 0};
+                                .tree = constants.nodes != 0 || constants.cellColumns != 0 ||
+                                        constants.lightCells != 0};
         return pipelineFor({Row::variant, build}, Row::kernel(build), constants, report);
     }
 
@@ -59,12 +60,12 @@ public:
         return *slot;
     }
 
-    // Whether the device reads a scene's primary-ray lists: where it has them and one texel
-    // buffer holds them (a real GPU may read as few as 65 536 texels from one); elsewhere its
-    // primary rays walk the tree, with the same bytes.
+    // Whether the device reads a scene's primary and shadow rays' lists: where it has them and
+    // one texel buffer holds them (a real GPU may read as few as 65 536 texels from one);
+    // elsewhere those rays walk the tree, with the same bytes.
     template <class Real>
     bool cellsFit(const SceneBuffersOf<Real>& buffers) const {
-        return buffers.cellColumns != 0 && buffers.cells.size() <= quirks.maxTexelBufferElements;
+        return !buffers.cells.empty() && buffers.cells.size() <= quirks.maxTexelBufferElements;
     }
 
     bool firstRender = true;  // the pipeline cache's note goes to the first render's report

@@ -105,7 +105,8 @@ private:
 
     // The kernel's specialisation for a scene and this render's sampling: only adaptive sampling
     // asks whether a pixel's samples agree, so only its sums keep their spread; the primary
-    // rays' lists where the device reads them (GpuDevice::cellsFit, as its texels hold them).
+    // and shadow rays' lists where the device reads them (GpuDevice::cellsFit, as its texels
+    // hold them).
     template <class Real>
     KernelConstants constantsOf(const SceneBuffersOf<Real>& buffers) const {
         const bool cells = device_.cellsFit(buffers);
@@ -114,7 +115,10 @@ private:
                 .nodes = std::uint32_t(buffers.nodes.size()),
                 .sampleSpread = sampling_.adaptive ? 1u : 0u,
                 .cellColumns = cells ? buffers.cellColumns : 0u,
-                .cellRows = cells ? buffers.cellRows : 0u};
+                .cellRows = cells ? buffers.cellRows : 0u,
+                .lightCells = cells ? buffers.lightCells : 0u,
+                .lightTable = cells ? buffers.lightTable : 0u,
+                .lightMargin = cells ? buffers.lightMargin : 0.0f};
     }
 
     // Refuses what this device cannot run whole.

@@ -71,7 +71,13 @@ vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::Pipeli
         vk::SpecializationMapEntry{.constantID = RT_SPEC_CELL_COLUMNS,
                                    .offset = offsetof(KernelConstants, cellColumns), .size = 4},
         vk::SpecializationMapEntry{.constantID = RT_SPEC_CELL_ROWS,
-                                   .offset = offsetof(KernelConstants, cellRows), .size = 4}};
+                                   .offset = offsetof(KernelConstants, cellRows), .size = 4},
+        vk::SpecializationMapEntry{.constantID = RT_SPEC_LIGHT_CELLS,
+                                   .offset = offsetof(KernelConstants, lightCells), .size = 4},
+        vk::SpecializationMapEntry{.constantID = RT_SPEC_LIGHT_TABLE,
+                                   .offset = offsetof(KernelConstants, lightTable), .size = 4},
+        vk::SpecializationMapEntry{.constantID = RT_SPEC_LIGHT_MARGIN,
+                                   .offset = offsetof(KernelConstants, lightMargin), .size = 4}};
     const vk::SpecializationInfo specialisation{.mapEntryCount = std::uint32_t(entries.size()),
                                                 .pMapEntries = entries.data(),
                                                 .dataSize = sizeof constants,

@@ -16,6 +16,8 @@ struct KernelConstants {
     std::uint32_t spheres = 0, lights = 0, nodes = 0;
     std::uint32_t sampleSpread = 1;  // a VkBool32: adaptive sampling's sums keep low and high
     std::uint32_t cellColumns = 0, cellRows = 0;  // primary rays' cells, 0 for none
+    std::uint32_t lightCells = 0, lightTable = 0;  // shadow rays' cells, 0 for none
+    float lightMargin = 0;
     friend auto operator<=>(const KernelConstants&, const KernelConstants&) = default;
 };
 
