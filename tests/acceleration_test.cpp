@@ -84,6 +84,18 @@ TEST(Acceleration, AutoBuildsATreeFromTheCrossoverOn) {
     EXPECT_FALSE(usesBvh(0, Accel::bvh));  // nothing to build a tree over
 }
 
+TEST(Acceleration, AutoBuildsShadowRaysListsFromTheirCrossoverOn) {
+    EXPECT_FALSE(usesLightCells(lightCellsCrossover - 1, Accel::automatic));
+    EXPECT_TRUE(usesLightCells(lightCellsCrossover, Accel::automatic));
+    EXPECT_TRUE(usesLightCells(bvhCrossover, Accel::cells));  // asked for: with any tree
+    EXPECT_FALSE(usesLightCells(100000, Accel::bvh));
+    EXPECT_FALSE(usesLightCells(100000, Accel::none));
+    const Scene few = randomScene({.seed = 2, .spheres = 31, .width = 8, .height = 8});
+    EXPECT_EQ(describeAcceleration(prepareSeed(few), Accel::automatic).find("shadow"), std::string::npos);
+    EXPECT_NE(describeAcceleration(prepareSeed(few, Accel::cells), Accel::cells).find("shadow rays by lists"),
+              std::string::npos);
+}
+
 TEST(Acceleration, StatsSayWhichAndWhy) {
     const Scene few = randomScene({.seed = 2, .spheres = 3, .width = 8, .height = 8});
     const Scene many = randomScene({.seed = 2, .spheres = 64, .width = 8, .height = 8});

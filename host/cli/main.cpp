@@ -238,11 +238,11 @@ int main(int argc, char** argv) {
         {"auto", Accel::automatic}, {"none", Accel::none}, {"bvh", Accel::bvh},
         {"cells", Accel::cells}};
     app.add_option("--accel", options.accel,
-                   "auto (a BVH and primary and shadow rays' cells from " +
-                       std::to_string(bvhCrossover) +
-                       " spheres on, the default), none (test every sphere), bvh (a BVH for every "
-                       "ray) or cells (a BVH, and candidate lists for primary and shadow rays); "
-                       "the image is the same")
+                   "auto (a BVH and primary rays' cells from " + std::to_string(bvhCrossover) +
+                       " spheres on, shadow rays' from " + std::to_string(lightCellsCrossover) +
+                       ", the default), none (test every sphere), bvh (a BVH for every ray) or "
+                       "cells (a BVH, and candidate lists for primary and shadow rays); the image "
+                       "is the same")
         ->transform(CLI::CheckedTransformer(accels))
         ->option_text("auto|none|bvh|cells");
     app.add_option("--spp", options.spp,

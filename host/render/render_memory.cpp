@@ -28,7 +28,9 @@ std::uint64_t accelerationBytes(const Scene& scene, Accel accel) {
         std::uint64_t(cellsAcross(scene.width)) * cellsAcross(scene.height);
     if (accel == Accel::bvh) return tree;
     const std::uint64_t shadows =
-        lightCellsBytes(scene.lights.size(), n, lightCellsAcross(n), maxCellEntries);
+        usesLightCells(n, accel)
+            ? lightCellsBytes(scene.lights.size(), n, lightCellsAcross(n), maxCellEntries)
+            : 0;
     if (cells + 1 > maxCellEntries) return tree + shadows;
     const std::uint64_t table = std::min<std::uint64_t>(cells + 1 + n * cells, maxCellEntries);
     const std::uint64_t copies = shadows == 0 ? 1 : 2;

@@ -76,6 +76,11 @@ bool usesBvh(std::size_t sphereCount, Accel accel) {
     return false;
 }
 
+bool usesLightCells(std::size_t sphereCount, Accel accel) {
+    if (!usesBvh(sphereCount, accel) || accel == Accel::bvh) return false;
+    return accel == Accel::cells || sphereCount >= lightCellsCrossover;
+}
+
 // How far beyond the exact sphere a hit test in each variant's arithmetic can find a hit, or
 // how much before its box a root can lie; plus the float slab test's own rounding.
 double VariantRow<Variant::seed>::boxGrowth(double radius, const SceneExtent& e) {
@@ -130,8 +135,8 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
         for (const auto& l : buffers.lights) lights.push_back(glm::dvec3(l.position));
         const double margin = floatBelow(lightMarginOf(extent));
         LightCells shadows;  // fewer cells a face where many lights' lists would be too many
-        for (std::uint32_t across = lightCellsAcross(ordered.size()); across >= 8 && shadows.across == 0;
-             across /= 2)
+        for (std::uint32_t across = lightCellsAcross(ordered.size());
+             usesLightCells(ordered.size(), accel) && across >= 8 && shadows.across == 0; across /= 2)
             shadows = buildLightCells(ordered, lights, 4 * margin, across, buffers.cells.size(),
                                       maxCellEntries);
         if (shadows.across != 0) {

@@ -27,8 +27,16 @@ inline constexpr std::size_t bvhCrossover = 8;
 
 bool usesBvh(std::size_t sphereCount, Accel accel);
 
+// Below this many spheres shadow rays walk the tree faster than their lights' lists (random
+// scenes of 8 to 256 spheres, docs/performance.md, section 3): --accel auto builds the lists
+// from here on, --accel cells for any tree.
+inline constexpr std::size_t lightCellsCrossover = 32;
+
+bool usesLightCells(std::size_t sphereCount, Accel accel);
+
 // Sets buffers.sceneExtent and, when usesBvh(), buffers.nodes (reordering buffers.spheres),
-// each sphere's box grown by `variant`'s boxGrowth().
+// each sphere's box grown by `variant`'s boxGrowth(); the primary rays' cells unless --accel
+// bvh, and the shadow rays' lists where usesLightCells().
 template <class Real>
 void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel);
 
