@@ -242,7 +242,7 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
             far = min(far, float(nearestOther) + growth.base);
         if (hit.sphere >= 0 && hit.reach < leastReach) {
             leastReach = hit.reach;
-            far = float(leastReach) + margin;
+            far = min(far, float(leastReach) + margin);
         }
     }
     if (nearestOther < (hit.sphere < 0 ? REAL_MAX : hit.reach)) doubt = true;

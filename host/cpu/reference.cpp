@@ -163,7 +163,7 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool pri
             far = std::min(far, float(nearestOther) + growth.base);
         if (hit.sphere >= 0 && hit.reach < leastReach) {
             leastReach = hit.reach;
-            far = float(leastReach) + margin;
+            far = std::min(far, float(leastReach) + margin);
         }
     }
     if (nearestOther < (hit.sphere < 0 ? realMax : hit.reach)) doubt = true;
