@@ -90,6 +90,14 @@ rt_add_kernel(traceSeedLoopNoTreeSpv trace.comp RT_METHOD_SEED RT_SAMPLE_LOOP RT
 rt_add_kernel(traceRobustLoopNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_SAMPLE_LOOP RT_WITHOUT_TREE)
 rt_add_kernel(traceDoubleLoopNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_SAMPLE_LOOP
               RT_WITHOUT_TREE)
+# And a 1-spp render's: one sample of a tile, straight to its pixels, no sums or lists.
+rt_add_kernel(traceSeedSingleSpv trace.comp RT_METHOD_SEED RT_ONE_SAMPLE)
+rt_add_kernel(traceRobustSingleSpv trace.comp RT_METHOD_REFERENCE RT_ONE_SAMPLE)
+rt_add_kernel(traceDoubleSingleSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_ONE_SAMPLE)
+rt_add_kernel(traceSeedSingleNoTreeSpv trace.comp RT_METHOD_SEED RT_ONE_SAMPLE RT_WITHOUT_TREE)
+rt_add_kernel(traceRobustSingleNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_ONE_SAMPLE RT_WITHOUT_TREE)
+rt_add_kernel(traceDoubleSingleNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_ONE_SAMPLE
+              RT_WITHOUT_TREE)
 rt_add_kernel(probeLoopLimitSpv probe_loop_limit.comp)
 
 # ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------

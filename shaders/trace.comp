@@ -4,8 +4,9 @@
 // after sample (host/vulkan/gpu_render_job.cpp). Where the device has no loop limit, or the
 // samples fit its loop budget, one invocation of the RT_SAMPLE_LOOP build traces all of an
 // item's samples instead (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE), or a grid's in chunks where only
-// some fit. Built once per method: RT_METHOD_SEED (the tutorial), RT_METHOD_REFERENCE (in float,
-// or in double with RT_FLOAT64). The CPU twin is host/cpu/trace.h, function for function.
+// some fit; a 1-spp render's build (RT_ONE_SAMPLE) writes one sample of each pixel of a tile
+// straight to it. Built once per method: RT_METHOD_SEED (the tutorial), RT_METHOD_REFERENCE (in
+// float, or in double with RT_FLOAT64). The CPU twin is host/cpu/trace.h, function for function.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_EXT_samplerless_texture_functions : require  // texelFetch on a textureBuffer
@@ -205,6 +206,22 @@ void traceSamples(uint item, uvec2 pixel, out uint traced) {
 }
 #endif
 
+#if defined(RT_ONE_SAMPLE)
+// A render's one sample of each pixel of a tile, written straight to it: the build of a 1-spp
+// render (host/render/variant.h's SampleKernel::single), with no code for sums or pixel lists,
+// which lavapipe 22.3 would run masked in every invocation. The same pixel as the build below
+// gives for a dispatch with RT_SAMPLE_FIRST and RT_SAMPLE_LAST.
+void main() {
+    const uvec2 id = tilePosition();
+    if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
+    const uvec2 pixel = uvec2(push.tileOriginX, push.tileOriginY) + id;
+    loopBudget = push.loopBudget;
+    uint flags;
+    const VEC3 colour = traceSample(samplePosition(pixel, push.sampleX, push.sampleY, push.gridSize), flags);
+    countSamples(1u);
+    pixels[id.y * push.tileWidth + id.x] = packPixel(colour, flags);
+}
+#else
 void main() {
     const uvec2 id = tilePosition();
     if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
@@ -240,3 +257,4 @@ void main() {
     if (hasFlag(RT_SAMPLE_LAST)) pixels[item] = averagePixel(s);
 #endif
 }
+#endif

@@ -34,11 +34,18 @@ struct PixelPass {
     bool untilUncertain = false;
 };
 
-// Which build of a row's kernel a pipeline takes (host/vulkan/shaders.cpp): sampleLoop, the one
-// that traces several of an item's samples in one invocation (RT_SAMPLE_LOOP); tree, the one
-// with the tree's and cells' walks (without: RT_WITHOUT_TREE, for a scene that has neither).
+// How a build of a row's kernel samples (shaders/trace.comp): `single`, one sample of each
+// pixel of a tile, written straight to it (RT_ONE_SAMPLE: a render at 1 spp, whose kernel then
+// holds no code for sums and lists, which lavapipe 22.3 would run anyway); `summed`, one sample
+// a dispatch added to each item's sum, of a tile or a pixel list; `loop`, several of an item's
+// samples in one invocation (RT_SAMPLE_LOOP).
+enum class SampleKernel { single, summed, loop };
+
+// Which build of a row's kernel a pipeline takes (host/vulkan/shaders.cpp): how it samples, and
+// tree, the one with the tree's and cells' walks (without: RT_WITHOUT_TREE, for a scene that
+// has neither).
 struct KernelBuild {
-    bool sampleLoop = false;
+    SampleKernel sampling = SampleKernel::summed;
     bool tree = true;
     friend auto operator<=>(const KernelBuild&, const KernelBuild&) = default;
 };

@@ -35,13 +35,13 @@ public:
     PipelineCache pipelineCache;
 
     // The pipeline of a variant's kernel for a scene's counts, compiled on first use (its time
-    // goes to report.pipelineMs). sampleLoop: the kernel that traces several of an item's samples
-    // in one invocation (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE), not one. A scene without a tree or
-    // cells gets the build without their walks, which compiles faster.
+    // goes to report.pipelineMs), in the build that samples as asked (host/render/variant.h's
+    // SampleKernel). A scene without a tree or cells gets the build without their walks, which
+    // compiles faster.
     template <class Row>
-    const TracePipeline& pipelineFor(KernelConstants constants, bool sampleLoop,
+    const TracePipeline& pipelineFor(KernelConstants constants, SampleKernel sampling,
                                      RenderReport& report) {
-        const KernelBuild build{.sampleLoop = sampleLoop,
+        const KernelBuild build{.sampling = sampling,
                                 .tree = constants.nodes != 0 || constants.cellColumns != 0 ||
                                         constants.lightCells != 0};
         return pipelineFor({Row::variant, build}, Row::kernel(build), constants, report);

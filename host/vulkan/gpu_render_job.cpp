@@ -309,7 +309,12 @@ private:
         const Image& image = job_.image;
         const SampleDispatch how = sampleDispatch<Row>(levels);
         const bool grid = how.inOne != 0;
-        const TracePipeline& pipeline = device_.pipelineFor<Row>(constantsOf(buffers), grid, report_);
+        // One sample a pixel: the build that writes it straight to the pixels.
+        const SampleKernel sampling = grid                ? SampleKernel::loop
+                                      : cells.size() == 1 ? SampleKernel::single
+                                                          : SampleKernel::summed;
+        const TracePipeline& pipeline =
+            device_.pipelineFor<Row>(constantsOf(buffers), sampling, report_);
         const int tileWidth = std::min({image.width, maxTileWidth, how.items});
         const int tileHeight = std::max(1, std::min(image.height, how.items / tileWidth));
         DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
@@ -342,8 +347,8 @@ private:
         const auto& buffers = job_.prepared.buffers<Row::variant>();
         checkFits(buffers);
         const SampleDispatch how = sampleDispatch<Row>(levels);
-        const TracePipeline& pipeline =
-            device_.pipelineFor<Row>(constantsOf(buffers), how.inOne != 0, report_);
+        const TracePipeline& pipeline = device_.pipelineFor<Row>(
+            constantsOf(buffers), how.inOne != 0 ? SampleKernel::loop : SampleKernel::summed, report_);
         const std::size_t chunk = std::min(list.size(), std::size_t(how.items));
         const int width = int(std::min<std::size_t>(chunk, maxTileWidth));
         const int height = int((chunk + std::size_t(width) - 1) / std::size_t(width));
