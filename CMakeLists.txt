@@ -75,29 +75,28 @@ function(rt_add_kernel name source)
   set(RT_KERNEL_HEADERS ${RT_KERNEL_HEADERS} ${header} PARENT_SCOPE)
 endfunction()
 
-rt_add_kernel(traceSeedSpv trace.comp RT_METHOD_SEED)
-rt_add_kernel(traceRobustSpv trace.comp RT_METHOD_REFERENCE)
-rt_add_kernel(traceDoubleSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64)
-# Each method again with its sample loop: a pipeline then holds the method's code once.
-rt_add_kernel(traceSeedLoopSpv trace.comp RT_METHOD_SEED RT_SAMPLE_LOOP)
-rt_add_kernel(traceRobustLoopSpv trace.comp RT_METHOD_REFERENCE RT_SAMPLE_LOOP)
-rt_add_kernel(traceDoubleLoopSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_SAMPLE_LOOP)
-# And all six without the tree's walks, for scenes that have no tree (shaders/traversal.glsl).
-rt_add_kernel(traceSeedNoTreeSpv trace.comp RT_METHOD_SEED RT_WITHOUT_TREE)
-rt_add_kernel(traceRobustNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_WITHOUT_TREE)
-rt_add_kernel(traceDoubleNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_WITHOUT_TREE)
-rt_add_kernel(traceSeedLoopNoTreeSpv trace.comp RT_METHOD_SEED RT_SAMPLE_LOOP RT_WITHOUT_TREE)
-rt_add_kernel(traceRobustLoopNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_SAMPLE_LOOP RT_WITHOUT_TREE)
-rt_add_kernel(traceDoubleLoopNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_SAMPLE_LOOP
-              RT_WITHOUT_TREE)
-# And a 1-spp render's: one sample of a tile, straight to its pixels, no sums or lists.
-rt_add_kernel(traceSeedSingleSpv trace.comp RT_METHOD_SEED RT_ONE_SAMPLE)
-rt_add_kernel(traceRobustSingleSpv trace.comp RT_METHOD_REFERENCE RT_ONE_SAMPLE)
-rt_add_kernel(traceDoubleSingleSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_ONE_SAMPLE)
-rt_add_kernel(traceSeedSingleNoTreeSpv trace.comp RT_METHOD_SEED RT_ONE_SAMPLE RT_WITHOUT_TREE)
-rt_add_kernel(traceRobustSingleNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_ONE_SAMPLE RT_WITHOUT_TREE)
-rt_add_kernel(traceDoubleSingleNoTreeSpv trace.comp RT_METHOD_REFERENCE RT_FLOAT64 RT_ONE_SAMPLE
-              RT_WITHOUT_TREE)
+# A method's six builds of the kernel (host/vulkan/shaders.cpp picks one): one sample an
+# invocation, added to a sum; with its sample loop (RT_SAMPLE_LOOP); a 1-spp render's, one
+# sample of a tile straight to its pixels (RT_ONE_SAMPLE): a pipeline then holds the method's
+# code once, and no mode's code it never runs. Each with the tree's walks and without them
+# (RT_WITHOUT_TREE), for scenes that have no tree (shaders/traversal.glsl).
+function(rt_add_method_kernels method)
+  foreach(build "" Loop Single)
+    set(defines ${ARGN})
+    if(build STREQUAL "Loop")
+      list(APPEND defines RT_SAMPLE_LOOP)
+    elseif(build STREQUAL "Single")
+      list(APPEND defines RT_ONE_SAMPLE)
+    endif()
+    rt_add_kernel(trace${method}${build}Spv trace.comp ${defines})
+    rt_add_kernel(trace${method}${build}NoTreeSpv trace.comp ${defines} RT_WITHOUT_TREE)
+  endforeach()
+  set(RT_KERNEL_HEADERS ${RT_KERNEL_HEADERS} PARENT_SCOPE)
+endfunction()
+
+rt_add_method_kernels(Seed RT_METHOD_SEED)
+rt_add_method_kernels(Robust RT_METHOD_REFERENCE)
+rt_add_method_kernels(Double RT_METHOD_REFERENCE RT_FLOAT64)
 rt_add_kernel(probeLoopLimitSpv probe_loop_limit.comp)
 
 # ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------

@@ -59,25 +59,18 @@ vk::raii::ShaderModule createShader(const Context& context, std::span<const std:
 vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::PipelineCache& cache,
                                   const vk::raii::PipelineLayout& layout,
                                   const vk::raii::ShaderModule& shader, KernelConstants constants) {
-    const std::array entries{
-        vk::SpecializationMapEntry{.constantID = RT_SPEC_SPHERE_COUNT,
-                                   .offset = offsetof(KernelConstants, spheres), .size = 4},
-        vk::SpecializationMapEntry{.constantID = RT_SPEC_LIGHT_COUNT,
-                                   .offset = offsetof(KernelConstants, lights), .size = 4},
-        vk::SpecializationMapEntry{.constantID = RT_SPEC_NODE_COUNT,
-                                   .offset = offsetof(KernelConstants, nodes), .size = 4},
-        vk::SpecializationMapEntry{.constantID = RT_SPEC_SAMPLE_SPREAD,
-                                   .offset = offsetof(KernelConstants, sampleSpread), .size = 4},
-        vk::SpecializationMapEntry{.constantID = RT_SPEC_CELL_COLUMNS,
-                                   .offset = offsetof(KernelConstants, cellColumns), .size = 4},
-        vk::SpecializationMapEntry{.constantID = RT_SPEC_CELL_ROWS,
-                                   .offset = offsetof(KernelConstants, cellRows), .size = 4},
-        vk::SpecializationMapEntry{.constantID = RT_SPEC_LIGHT_CELLS,
-                                   .offset = offsetof(KernelConstants, lightCells), .size = 4},
-        vk::SpecializationMapEntry{.constantID = RT_SPEC_LIGHT_TABLE,
-                                   .offset = offsetof(KernelConstants, lightTable), .size = 4},
-        vk::SpecializationMapEntry{.constantID = RT_SPEC_LIGHT_MARGIN,
-                                   .offset = offsetof(KernelConstants, lightMargin), .size = 4}};
+    const auto entry = [](std::uint32_t id, std::size_t offset) {
+        return vk::SpecializationMapEntry{.constantID = id, .offset = std::uint32_t(offset), .size = 4};
+    };
+    const std::array entries{entry(RT_SPEC_SPHERE_COUNT, offsetof(KernelConstants, spheres)),
+                             entry(RT_SPEC_LIGHT_COUNT, offsetof(KernelConstants, lights)),
+                             entry(RT_SPEC_NODE_COUNT, offsetof(KernelConstants, nodes)),
+                             entry(RT_SPEC_SAMPLE_SPREAD, offsetof(KernelConstants, sampleSpread)),
+                             entry(RT_SPEC_CELL_COLUMNS, offsetof(KernelConstants, cellColumns)),
+                             entry(RT_SPEC_CELL_ROWS, offsetof(KernelConstants, cellRows)),
+                             entry(RT_SPEC_LIGHT_CELLS, offsetof(KernelConstants, lightCells)),
+                             entry(RT_SPEC_LIGHT_TABLE, offsetof(KernelConstants, lightTable)),
+                             entry(RT_SPEC_LIGHT_MARGIN, offsetof(KernelConstants, lightMargin))};
     const vk::SpecializationInfo specialisation{.mapEntryCount = std::uint32_t(entries.size()),
                                                 .pMapEntries = entries.data(),
                                                 .dataSize = sizeof constants,
