@@ -98,6 +98,13 @@ RT_SHARED uint lightCellOf(uint light, vec3 d, uint across) {
     return ((light * 6u + face) * across + y) * across + x;
 }
 
+// How far from its light a shadow ray's list is walked: the light's distance and the ray's
+// margin at both ends of its segment, and 10^-4 more for the rounding of the boxes' distances
+// and of the ray's own (host/accel/light_cells.h: a box that matters lies no farther).
+RT_SHARED float lightReach(float distance, float margin) {
+    return (distance + 2.0f * margin) * 1.0001f;
+}
+
 // What a dispatch does with its sample (PushConstants::sampleFlags).
 #define RT_SAMPLE_FIRST 1u      // the item's first sample (or chunk of them): its sum starts here
 #define RT_SAMPLE_LAST 2u       // the item's last: write the average to pixels

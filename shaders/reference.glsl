@@ -263,7 +263,7 @@ bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leavin
     const vec3 origin = vec3(shadowRay.origin), inverseDir = walkInverse(vec3(shadowRay.dir));
     uint node = 0u, end = 0u, first, count;
     const bool lists = lightList(light, fromLight, margin, node, end);
-    precise float reach = (float(lightDistance) + 2.0 * margin) * 1.0001;
+    const float reach = lightReach(float(lightDistance), margin);
     while (spend() && nextBlockers(lists, node, end, reach, origin, inverseDir, -margin,
                                    float(lightDistance) + margin, growth, first, count)) {
         for (uint k = first; spend() && k < first + count; ++k) {

@@ -93,7 +93,7 @@ bool inShadow(Ray lightRay, float t, uint light, vec3 fromLight) {
     const vec3 inverseDir = walkInverse(lightRay.dir);
     uint node = 0u, end = 0u, first, count;
     const bool lists = lightList(light, fromLight, 0.0, node, end);
-    precise float reach = t * 1.0001;
+    const float reach = lightReach(t, 0.0);
     while (spend() && nextBlockers(lists, node, end, reach, lightRay.start, inverseDir,
                                    RT_SEED_EPSILON, t, noGrowth(), first, count))
         for (uint k = first; spend() && k < first + count; ++k)

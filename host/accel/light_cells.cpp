@@ -12,8 +12,9 @@ namespace rt {
 
 namespace {
 
-// The cells of one face a box (relative to the light) is seen through: the face of axis `axis`
-// and sign `sign` has the face's other two axes, in lightCellOf's order, as columns and rows.
+// The cells of one face (lightCellOf's numbering: +x, -x, +y, -y, +z, -z) a box, relative to the
+// light, is seen through: the face's other two axes, in lightCellOf's order, are its columns
+// and rows.
 struct FaceSpan {
     std::uint32_t x0 = 1, x1 = 0, y0 = 1, y1 = 0;  // empty unless the face sees the box
     bool empty() const { return x0 > x1; }
@@ -47,16 +48,14 @@ FaceSpan faceSpan(const Box& box, int face, std::uint32_t across) {
     const bool negative = face % 2 == 1;
     const double m0 = negative ? -box.hi[axis[0]] : box.lo[axis[0]];
     const double m1 = negative ? -box.lo[axis[0]] : box.hi[axis[0]];
-    FaceSpan span;
-    if (m1 <= 0) return span;  // wholly behind the face
+    if (m1 <= 0) return {};  // wholly behind the face
     double a0, a1, b0, b1;
     planeSpan(box.lo[axis[1]], box.hi[axis[1]], std::max(m0, 0.0), m1, a0, a1);
     planeSpan(box.lo[axis[2]], box.hi[axis[2]], std::max(m0, 0.0), m1, b0, b1);
-    FaceSpan covered;
-    if (!cellSpan(a0, a1, across, covered.x0, covered.x1) ||
-        !cellSpan(b0, b1, across, covered.y0, covered.y1))
-        return span;
-    return covered;
+    FaceSpan span;
+    if (!cellSpan(a0, a1, across, span.x0, span.x1) || !cellSpan(b0, b1, across, span.y0, span.y1))
+        return {};
+    return span;
 }
 
 // The distance from the origin to the nearest point of a box: 0 inside it.

@@ -180,7 +180,7 @@ bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real
     const glm::vec3 origin(shadowRay.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(shadowRay.dir));
     std::uint32_t node = 0, end = 0, first, count;
     const bool lists = lightList(scene, light, fromLight, margin, node, end);
-    const float reach = (float(lightDistance) + 2.0f * margin) * 1.0001f;
+    const float reach = gpu::lightReach(float(lightDistance), margin);
     while (nextBlockers(scene, lists, node, end, reach, origin, inverseDir, -margin,
                         float(lightDistance) + margin, growth, first, count)) {
         for (std::uint32_t k = first; k < first + count; ++k) {

@@ -75,7 +75,7 @@ bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t, std::uint
     const glm::vec3 inverseDir = walkInverse(scene.nodes, lightRay.dir);
     std::uint32_t node = 0, end = 0, first, count;
     const bool lists = lightList(scene, light, fromLight, 0.0f, node, end);
-    const float reach = t * 1.0001f;
+    const float reach = gpu::lightReach(t, 0.0f);
     while (nextBlockers(scene, lists, node, end, reach, lightRay.start, inverseDir, RT_SEED_EPSILON,
                         t, noGrowth(), first, count))
         for (std::uint32_t k = first; k < first + count; ++k)

@@ -24,9 +24,9 @@ std::uint64_t accelerationBytes(const Scene& scene, Accel accel) {
     const std::uint64_t n = scene.spheres.size();
     if (!usesBvh(n, accel)) return 0;
     const std::uint64_t tree = (2 * n - 1) * sizeof(gpu::GpuNode) + 4 * n + 2 * 48 * n;
+    if (accel == Accel::bvh) return tree;
     const std::uint64_t cells =
         std::uint64_t(cellsAcross(scene.width)) * cellsAcross(scene.height);
-    if (accel == Accel::bvh) return tree;
     const std::uint64_t shadows =
         usesLightCells(n, accel)
             ? lightCellsBytes(scene.lights.size(), n, lightCellsAcross(n), maxCellEntries)

@@ -131,19 +131,22 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
         buffers.cellColumns = cells.columns;
         buffers.cellRows = cells.rows;
         buffers.cells = std::move(cells.entries);
-        std::vector<glm::dvec3> lights;
-        for (const auto& l : buffers.lights) lights.push_back(glm::dvec3(l.position));
-        const double margin = floatBelow(lightMarginOf(extent));
-        LightCells shadows;  // fewer cells a face where many lights' lists would be too many
-        for (std::uint32_t across = lightCellsAcross(ordered.size());
-             usesLightCells(ordered.size(), accel) && across >= 8 && shadows.across == 0; across /= 2)
-            shadows = buildLightCells(ordered, lights, 4 * margin, across, buffers.cells.size(),
-                                      maxCellEntries);
-        if (shadows.across != 0) {
-            buffers.lightCells = shadows.across;
-            buffers.lightTable = std::uint32_t(buffers.cells.size());
-            buffers.lightMargin = float(margin);
-            buffers.cells.insert(buffers.cells.end(), shadows.entries.begin(), shadows.entries.end());
+        if (usesLightCells(ordered.size(), accel)) {
+            std::vector<glm::dvec3> lights;
+            for (const auto& l : buffers.lights) lights.push_back(glm::dvec3(l.position));
+            const double margin = floatBelow(lightMarginOf(extent));
+            LightCells shadows;  // fewer cells a face where many lights' lists would be too many
+            for (std::uint32_t across = lightCellsAcross(ordered.size());
+                 across >= 8 && shadows.across == 0; across /= 2)
+                shadows = buildLightCells(ordered, lights, 4 * margin, across,
+                                          buffers.cells.size(), maxCellEntries);
+            if (shadows.across != 0) {
+                buffers.lightCells = shadows.across;
+                buffers.lightTable = std::uint32_t(buffers.cells.size());
+                buffers.lightMargin = float(margin);
+                buffers.cells.insert(buffers.cells.end(), shadows.entries.begin(),
+                                     shadows.entries.end());
+            }
         }
     }
     for (const BvhNode& n : bvh.nodes)

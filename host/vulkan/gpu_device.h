@@ -36,14 +36,12 @@ public:
 
     // The pipeline of a variant's kernel for a scene's counts, compiled on first use (its time
     // goes to report.pipelineMs), in the build that samples as asked (host/render/variant.h's
-    // SampleKernel). A scene without a tree or cells gets the build without their walks, which
-    // compiles faster.
+    // SampleKernel). A scene without a tree (its lists come only with one) gets the build without
+    // the walks, which compiles faster.
     template <class Row>
     const TracePipeline& pipelineFor(KernelConstants constants, SampleKernel sampling,
                                      RenderReport& report) {
-        const KernelBuild build{.sampling = sampling,
-                                .tree = constants.nodes != 0 || constants.cellColumns != 0 ||
-                                        constants.lightCells != 0};
+        const KernelBuild build{.sampling = sampling, .tree = constants.nodes != 0};
         return pipelineFor({Row::variant, build}, Row::kernel(build), constants, report);
     }
 
