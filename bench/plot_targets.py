@@ -116,9 +116,14 @@ def target_tutorial_and_scaling(rows):
 
 def target_samples_cost(rows):
     """16 spp against 16 times one sample; adaptive against its rays times one sample (its
-    rays per pixel over the 1-spp case's: auto's retraced pixels count as rays in both)."""
+    rays per pixel over the 1-spp case's: auto's retraced pixels count as rays in both).
+    The rays adaptive sampling adds lie on edges, where a ray costs more than the image's
+    average one, on the cpu twin too, which traces the very same rays with next to no sampling
+    machinery: so the figure also gives the gpu's adaptive cost over the cpu twin's (each against
+    its own 1-spp time), what the gpu's machinery and lanes add beyond what those rays cost. The
+    verdict stays the issue's measure."""
     found = one_sample(rows, BENCHMARK_GROUPS)
-    parts, gpu = [], []
+    parts, gpu, costs, beyond = [], [], {}, []
     for r in (r for r in rows if r["group"] == "samples"):
         one = found.get((r["scene"], r["peer"], r["method"]))
         if not one:
@@ -126,16 +131,23 @@ def target_samples_cost(rows):
         if r["spp"] == "adaptive":
             cost = r["median_ms"] / (r["rays_per_pixel"] / one["rays_per_pixel"] * one["median_ms"])
             limit, what = 1.5, "adaptive"
+            costs[(r["scene"], backend(r["peer"]), r["method"])] = cost
         else:
             cost = r["median_ms"] / (float(r["spp"]) * one["median_ms"])
             limit, what = 1, f"{r['spp']} spp"
         parts.append(f"{r['peer']} {r['method']} {what} {cost:.2f}")
         if backend(r["peer"]) == "gpu":
             gpu.append(cost <= limit)
+    for (scene, peer, method), cost in costs.items():
+        twin = costs.get((scene, "cpu", method))
+        if peer == "gpu" and twin:
+            beyond.append(f"{method} {cost / twin:.2f}")
     if not parts:
         return "not measured", "not measured"
-    return ("time ÷ (samples × 1 spp), ≤ 1 for N spp, ≤ 1.5 adaptive: " + ", ".join(parts),
-            "met" if gpu and all(gpu) else ("not met" if gpu else "not measured"))
+    figure = "time ÷ (samples × 1 spp), ≤ 1 for N spp, ≤ 1.5 adaptive: " + ", ".join(parts)
+    if beyond:
+        figure += "; gpu adaptive ÷ cpu twin's (the same rays): " + ", ".join(beyond)
+    return figure, "met" if gpu and all(gpu) else ("not met" if gpu else "not measured")
 
 
 def target_beats_tutorial(rows):

@@ -193,6 +193,44 @@ TEST(PlotTargets, JudgesEachTargetPerDriverFromTheData) {
     EXPECT_NE(tableRow(tables, "| 12.6 |")[2].find("scripts/measure-startup"), std::string::npos);
 }
 
+// 12.4's adaptive figure set beside the cpu twin's, which traces the same rays: each method's
+// gpu cost (time over its rays times the 1-spp time) over the cpu's, worked out here from the
+// CSV; and the verdict still the issue's own measure.
+TEST(PlotTargets, SetsTheGpusAdaptiveCostBesideTheCpuTwins) {
+    const test::TemporaryDirectory directory;
+    const auto result = test::runProgram(python, {plot, targets, "--out", directory.path().string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::vector<std::string> row = tableRow(test::readText(directory / "tables.md"), "| 12.4 |");
+    ASSERT_EQ(row.size(), 4u);
+    std::map<std::pair<std::string, std::string>, CsvRow> one, adaptive;  // (peer, method)
+    for (const CsvRow& r : readRows(test::readText(targets))) {
+        if (r.at("scene") != "codermind" || r.at("accel") != "auto") continue;
+        if (r.at("group") == "samples" && r.at("spp") == "adaptive") adaptive[{r.at("peer"), r.at("method")}] = r;
+        if (r.at("group") == "default-scene" && r.at("spp") == "1") one[{r.at("peer"), r.at("method")}] = r;
+    }
+    const auto cost = [&](const std::string& peer, const std::string& method) {
+        const CsvRow& a = adaptive.at({peer, method});
+        const CsvRow& o = one.at({peer, method});
+        return std::stod(a.at("median_ms")) / (std::stod(a.at("rays_per_pixel")) / std::stod(o.at("rays_per_pixel")) *
+                                               std::stod(o.at("median_ms")));
+    };
+    const std::string beside = "gpu adaptive ÷ cpu twin's (the same rays): seed " +
+                               twoDecimals(cost("gpu", "seed") / cost("cpu", "seed")) + ", auto " +
+                               twoDecimals(cost("gpu", "auto") / cost("cpu", "auto"));
+    EXPECT_NE(row[2].find(beside), std::string::npos) << row[2];
+    // The verdict: every gpu row of the group within the limits, adaptive's against its rays.
+    bool gpuWithin = true;
+    for (const CsvRow& r : readRows(test::readText(targets))) {
+        if (r.at("group") != "samples" || r.at("peer") != "gpu") continue;
+        const CsvRow& o = one.at({"gpu", r.at("method")});
+        const double perSample = r.at("spp") == "adaptive" ? std::stod(r.at("rays_per_pixel")) / std::stod(o.at("rays_per_pixel"))
+                                                           : std::stod(r.at("spp"));
+        gpuWithin &= std::stod(r.at("median_ms")) / (perSample * std::stod(o.at("median_ms"))) <=
+                     (r.at("spp") == "adaptive" ? 1.5 : 1.0);
+    }
+    EXPECT_EQ(row[3], gpuWithin ? "**met**" : "**not met**") << row[2];
+}
+
 TEST(PlotTargets, TablesAutoAgainstSeedAndRobustOnEveryScene) {
     const test::TemporaryDirectory directory;
     const auto result = test::runProgram(python, {plot, targets, "--out", directory.path().string()});
