@@ -1,6 +1,7 @@
 // host/render/render_memory.cpp: the memory a render needs, and the refusal of one that needs more.
 #include "render/render_memory.h"
 
+#include "accel/light_cells.h"
 #include "layout.h"
 
 #include <gtest/gtest.h>
@@ -64,7 +65,7 @@ TEST(RenderMemory, CountsTheTreeAndThePrimaryCellsOfTwoVariants) {
     // at most, twice (they are copied after the primary lists, which then count twice too);
     // their counts and fill marks, and a span for each light, sphere and face.
     scene.lights.resize(2);
-    const std::uint64_t shadows = 2 * (769 + 7 * 768) * 8 + 2 * 4 * 768 + 2 * 6 * 7 * 40;
+    const std::uint64_t shadows = 2 * (769 + 7 * 768) * 8 + 2 * 4 * 768 + 2 * 6 * 7 * lightCellsSpanBytes;
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::cells) - few,
               2 * (tree + cells + (4801 + 7 * 4800) * 8 + shadows) +
                   2 * (sizeof(Light) + sizeof(gpu::GpuLight)));  // and the lights themselves

@@ -72,6 +72,7 @@ struct Seen {
     FaceSpan span;
     float near;
 };
+static_assert(sizeof(Seen) == lightCellsSpanBytes);
 
 }  // namespace
 
@@ -89,7 +90,7 @@ std::uint64_t lightCellsBytes(std::size_t lights, std::size_t spheres, std::uint
         if (cells + 1 > maxEntries) continue;
         const std::uint64_t entries = std::min<std::uint64_t>(cells + 1 + cells * spheres, maxEntries);
         const std::uint64_t seen = std::min<std::uint64_t>(std::uint64_t(lights) * 6 * spheres, maxEntries);
-        most = std::max(most, 2 * entries * sizeof(gpu::GpuCellEntry) + 2 * 4 * cells + seen * sizeof(Seen));
+        most = std::max(most, 2 * entries * sizeof(gpu::GpuCellEntry) + 2 * 4 * cells + seen * lightCellsSpanBytes);
     }
     return most;
 }

@@ -41,6 +41,10 @@ std::uint32_t lightCellsAcross(std::size_t spheres);
 std::uint64_t lightCellsBytes(std::size_t lights, std::size_t spheres, std::uint32_t across,
                               std::size_t maxEntries);
 
+// The bytes of the span the builder keeps for each light, face and box it sees, as
+// lightCellsBytes counts them (light_cells.cpp asserts its record's size).
+inline constexpr std::size_t lightCellsSpanBytes = 40;
+
 // `boxes[k]`: sphere k's box (in the order the kernel holds the spheres), already grown by what
 // rounding can do to its hits; `pad`: how far beyond that a shadow ray's own margin and its
 // rounding can reach. The table's heads count from `first` (where the table will sit in the
