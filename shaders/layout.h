@@ -133,11 +133,12 @@ RT_SHARED float lightReach(float distance, float margin) {
 // 0.1 and first fails at 0.01; 1, the bound itself, keeps a factor of 10.
 #define RT_ERROR_MARGIN 1
 
-// A closest-hit query in float whose ray's direction error (the growth's slope) is above this
-// also passes by what its exact ray cannot reach (traversal.glsl's beyondReach, reference.glsl's
-// rootsBeyondReach); below it the grown boxes alone prune nearly as much, and the tests only
-// cost (CPU twin, one thread, random 512 and 4096 spheres: 149 and 353 ms with every slope
-// against 141 and 347 ms from 1/16).
+// A closest-hit query whose ray's direction error (the growth's slope) is above this doubts at
+// once and walks float's own line (reference.glsl's closestHit): a cone that wide could meet
+// almost anything, and walking it through a tree cost random 4096 spheres a third of `robust`'s
+// trace on lavapipe (docs/performance.md, section 3). 1/16 was the slope from which the cone
+// tests that walked such rays paid (they are gone); it adds 0.05 to 0.13 % of the pixels of
+// dense and mirror scenes to those traced in double.
 #define RT_WIDE_SLOPE 0.0625f
 
 // The tutorial's constants, as float literals that GLSL and C++ both read as floats: its

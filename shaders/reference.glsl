@@ -113,36 +113,15 @@ bool sphereRoots(RayR ray, SPHERE_T s, out RootsR roots) {
     return true;
 }
 
-// The tests of traversal.glsl's beyondReach on one sphere the line meets or grazes: its chord,
-// grown by extentError, ends at axis + spread, within its grown box, and its box lies ahead by
-// at most axis + r |dir|_1. Half a base of slack less than the node's tests, so every sphere of
-// a node beyondReach passes by is passed by here too (a walk's doubts do not depend on the tree),
-// and half a base for the rounding. The float line meets no sphere that this passes by.
-bool rootsBeyondReach(RootsR roots, SPHERE_T s, VEC3 origin, BoxGrowth growth) {
-    const vec3 offset = abs(vec3(s.center) - vec3(origin));
-    precise float least = max(max(offset.x, offset.y), offset.z) - float(s.radius) - growth.base;
-    precise float chordEnd = float(roots.axis) + float(roots.spread);
-    precise float beforeLeast = least - 0.5 * growth.base;
-    if (chordEnd < beforeLeast) return true;
-    if (growth.slope >= 1.0) return false;
-    const vec3 d = abs(growth.dir);
-    precise float front = float(roots.axis) + float(s.radius) * (d.x + d.y + d.z);
-    precise float bound = (1.0 - growth.slope) * least - 1.5 * growth.base;
-    return front < bound;
-}
-
 // One sphere as a candidate for the nearest hit. The sphere the ray leaves is not met again,
 // unless the ray left it from inside: then only its far root counts. An equal hit goes to the
 // sphere first in the file. Candidates other than the nearest (and grazing ones) leave in
 // nearestOther how near they could be; a root near 0 may lie on either side of the origin.
-// A sphere the exact ray cannot reach (rootsBeyondReach, for a wide growth) is passed by: its
-// doubts could not be real.
-void considerHit(RayR ray, int i, SPHERE_T s, int leaving, bool leavingInside, BoxGrowth growth,
-                 inout HitR hit, inout uint hitOrder, inout REAL nearestOther, inout bool doubt) {
+void considerHit(RayR ray, int i, SPHERE_T s, int leaving, bool leavingInside, inout HitR hit,
+                 inout uint hitOrder, inout REAL nearestOther, inout bool doubt) {
     if (i == leaving && !leavingInside) return;
     RootsR roots;
     if (!sphereRoots(ray, s, roots)) return;
-    if (growth.wide && rootsBeyondReach(roots, s, ray.origin, growth)) return;
     precise REAL margin = ERROR_MARGIN * roots.tError;
     precise REAL nearMargin = ERROR_MARGIN * roots.tErrorNear;
     // Where the exact roots may lie: within the margin of the float ones, and within the
@@ -180,15 +159,12 @@ BoxGrowth rayGrowth(RayR ray, bool uncertain) {
     const REAL u = REAL_ROUNDOFF;
     const REAL extent = REAL(push.sceneExtent);
     const REAL rounding = REAL(16) * u * (sizeR(ray.origin) + extent);
-    const vec3 dir = vec3(ray.dir);
-    if (uncertain) return BoxGrowth(float(ERROR_MARGIN * rounding), 0.0, float(extent), dir, false);
+    if (uncertain) return BoxGrowth(float(ERROR_MARGIN * rounding), 0.0, float(extent));
     const BoxGrowth growth = BoxGrowth(float(ERROR_MARGIN * (ray.originError + rounding)),
-                                       float(ERROR_MARGIN * ray.dirError), float(extent), dir,
-                                       false);
+                                       float(ERROR_MARGIN * ray.dirError), float(extent));
     // Where the direction's share is no more than the rest (a primary ray's, most shadow rays'),
     // one margin for every box costs less than working each box's out.
-    if (growth.slope * growth.cap <= growth.base)
-        return BoxGrowth(widestMargin(growth), 0.0, 0.0, dir, false);
+    if (growth.slope * growth.cap <= growth.base) return BoxGrowth(widestMargin(growth), 0.0, 0.0);
     return growth;
 }
 
@@ -213,13 +189,17 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
     REAL leastReach = REAL_MAX;
     bool narrowed = uncertain || !doubtCounts;
     BoxGrowth growth = rayGrowth(ray, narrowed);
-    // The reach tests' slack is the base, which covers their float rounding only where the
-    // trace is in float too (in double the base is 2^29 times smaller).
-#ifdef RT_FLOAT64
-    growth.wide = false;
-#else
-    growth.wide = growth.slope > RT_WIDE_SLOPE;
-#endif
+    // A ray known only within a wide cone (a slope above RT_WIDE_SLOPE: convex mirrors widen a
+    // direction's error at every bounce) could meet almost anything the cone holds, so its
+    // doubt is all but certain, and its walk through a tree is the dearest of a dense scene
+    // (docs/performance.md, section 3). It raises its doubt at once and, as after any doubt that
+    // counts, holds float's own line; auto's float pass ends here (the pixel goes to double).
+    if (!narrowed && growth.slope > RT_WIDE_SLOPE) {
+        doubt = true;
+        if (untilUncertain) return;
+        growth.slope = 0.0;
+        narrowed = true;
+    }
     float margin = widestMargin(growth);
     const vec3 origin = vec3(ray.origin), inverseDir = walkInverse(vec3(ray.dir));
     float far = RT_FLOAT_MAX;
@@ -229,12 +209,11 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
     while (spend() &&
            nextSpheres(cells, node, end, origin, inverseDir, -margin, far, growth, first, count)) {
         for (uint k = first; spend() && k < first + count; ++k)
-            considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, growth, hit, hitOrder,
+            considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, hit, hitOrder,
                         nearestOther, doubt);
         if (!narrowed && doubt) {
             if (untilUncertain) return;
             growth.slope = 0.0;
-            growth.wide = false;
             margin = growth.base;
             narrowed = true;
         }

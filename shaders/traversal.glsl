@@ -39,18 +39,15 @@ vec2 boxSpan(GpuNode node, vec3 origin, vec3 inverseDir, float margin) {
 // How far a ray's boxes are grown: `base`, plus `slope` times how far the box reaches from the
 // ray's origin (at most `cap`). A ray whose direction is off by e strays from its line by e
 // times the distance along it, so a box near the origin needs far less than the scene's extent.
-// `dir` is the line's direction, the axis of the cone a wide slope leaves the ray; `wide`: the
-// walk also passes by what the exact ray cannot reach in that cone (beyondReach).
+// (A slope above RT_WIDE_SLOPE never walks: reference.glsl's closestHit doubts at once.)
 struct BoxGrowth {
     float base;
     float slope;
     float cap;
-    vec3 dir;
-    bool wide;
 };
 
 // Seed's boxes: exactly as the tree holds them.
-BoxGrowth noGrowth() { return BoxGrowth(0.0, 0.0, 0.0, vec3(0.0), false); }
+BoxGrowth noGrowth() { return BoxGrowth(0.0, 0.0, 0.0); }
 
 // The growth at the far end of any box: what the walk's own limits are widened by.
 float widestMargin(BoxGrowth growth) {
@@ -68,23 +65,6 @@ float nodeMargin(GpuNode node, vec3 origin, BoxGrowth growth) {
     return margin;
 }
 
-// Whether a ray whose direction may be off by a wide slope still cannot reach a node whose grown
-// box its line leaves at `exit`. The exact ray reaches a point p of the box at s = |p - its
-// origin|, at least the box's distance from the origin (along the axis it lies farthest on) less
-// the origin's error (both within base), and there it is within base + slope * s of the line:
-// so the line is still in the grown box at s, and p lies ahead of the origin by at least
-// (1 - slope) s - base. One base more covers the rounding of these tests.
-bool beyondReach(GpuNode node, vec3 origin, float exit, BoxGrowth growth) {
-    const vec3 gaps = max(node.lo - origin, origin - node.hi);
-    precise float least = max(max(gaps.x, gaps.y), gaps.z) - growth.base;
-    if (exit < least - growth.base) return true;
-    if (growth.slope >= 1.0) return false;
-    const vec3 ahead = max((node.lo - origin) * growth.dir, (node.hi - origin) * growth.dir);
-    precise float front = ahead.x + ahead.y + ahead.z;
-    precise float bound = (1.0 - growth.slope) * least - 2.0 * growth.base;
-    return front < bound;
-}
-
 // Steps `node` to the next leaf whose box, grown by nodeMargin, the ray meets somewhere in
 // [low, high]; false when the walk is over. Without a BVH the first call returns every sphere.
 bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float high,
@@ -100,8 +80,7 @@ bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float hi
     while (spend() && node < NODE_COUNT) {
         const GpuNode n = nodeAt(node);
         const vec2 span = boxSpan(n, origin, inverseDir, nodeMargin(n, origin, growth));
-        if (span.x > span.y || span.y < low || span.x > high ||
-            (growth.wide && beyondReach(n, origin, span.y, growth))) {
+        if (span.x > span.y || span.y < low || span.x > high) {
             node = n.skip;
         } else if (n.leaf == 0u) {
             ++node;

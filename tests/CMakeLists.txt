@@ -41,7 +41,6 @@ add_executable(raytrace_tests
   seed_test.cpp
   standard_output_test.cpp
   tga_test.cpp
-  traversal_test.cpp
   validation_test.cpp
   version_test.cpp
   workgroup_order_test.cpp)

@@ -69,7 +69,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, SameWithAndWithoutBvh,
                                          AccelCase{25, 512, 200, 150, 64},
                                          // Small spheres, dense: many reflections off them
                                          // know their direction only within a wide cone
-                                         // (traversal.h's beyondReach skips nodes for them).
+                                         // (closestHit doubts at once for them).
                                          AccelCase{32, 1024, 160, 120, 0},
                                          AccelCase{26, 4096, 96, 72, 256}),
                          [](const testing::TestParamInfo<AccelCase>& info) {

@@ -167,6 +167,41 @@ TEST(Reference, FloatKnowsItCannotFollowFourteenCurvedMirrors) {
     EXPECT_FALSE(flags & RT_FLAG_UNCERTAIN);
 }
 
+// A ray known only within a wide cone (a slope above RT_WIDE_SLOPE, as after bounces off convex
+// mirrors) doubts at once, with a tree to walk or without: robust still gets float's nearest hit
+// (walking float's own line), auto's float pass ends there with none; at half that slope, on the
+// same line, nothing is in doubt.
+TEST(Reference, ARayKnownOnlyWithinAWideConeDoubtsAtOnce) {
+    Scene scene;
+    scene.materials.push_back({});
+    for (int i = 0; i < 9; ++i)  // a row far apart: a tree from 8 spheres on
+        scene.spheres.push_back({.center = {100.0 + 100 * i, 200, 500}, .radius = 5, .materialId = 0});
+    for (const Accel accel : {Accel::none, Accel::bvh}) {
+        const SceneBuffers buffers = prepareReference<float>(scene, accel);
+        ASSERT_EQ(buffers.nodes.empty(), accel == Accel::none);
+        const std::uint32_t k = 4;  // a sphere in the middle of the row, in the buffer's order
+        const glm::vec3 origin = buffers.spheres[k].center - glm::vec3(0, 0, 20);
+        const auto nearest = [&](float dirError, bool untilUncertain, bool& doubt) {
+            Robust::HitR hit;
+            Robust::closestHit(buffers, {origin, {0, 0, 1}, 0.0f, dirError}, false, -1, false, false,
+                               true, untilUncertain, hit, doubt);
+            return hit;
+        };
+        bool doubt = true;
+        const Robust::HitR narrow = nearest(0.5f * RT_WIDE_SLOPE, false, doubt);
+        EXPECT_FALSE(doubt) << int(accel);
+        ASSERT_EQ(narrow.sphere, int(k));
+        EXPECT_FLOAT_EQ(narrow.t, 15.0f);
+        const Robust::HitR wide = nearest(2.0f * RT_WIDE_SLOPE, false, doubt);
+        EXPECT_TRUE(doubt) << int(accel);
+        EXPECT_EQ(wide.sphere, int(k));
+        EXPECT_EQ(wide.t, narrow.t);
+        doubt = false;
+        EXPECT_EQ(nearest(2.0f * RT_WIDE_SLOPE, true, doubt).sphere, -1);
+        EXPECT_TRUE(doubt) << int(accel);
+    }
+}
+
 TEST(Reference, AutosFirstPassEndsAnUncertainTraceThereAndStillFlagsIt) {
     // Under method auto an uncertain pixel is traced again in double, so its float trace may
     // end at its first doubt. In the hall of mirrors (a row through the mirrors' contact, where

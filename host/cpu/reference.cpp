@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
 namespace rt::cpu {
 
@@ -67,28 +66,12 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
 }
 
 template <class Real>
-bool Reference<Real>::rootsBeyondReach(const RootsR& roots, const Sphere& s, Vec3 origin,
-                                       BoxGrowth growth) {
-    const glm::vec3 offset = glm::abs(glm::vec3(s.center) - glm::vec3(origin));
-    const float least =
-        std::max(std::max(offset.x, offset.y), offset.z) - float(s.radius) - growth.base;
-    const float chordEnd = float(roots.axis) + float(roots.spread);
-    const float beforeLeast = least - 0.5f * growth.base;
-    if (chordEnd < beforeLeast) return true;
-    if (growth.slope >= 1.0f) return false;
-    const glm::vec3 d = glm::abs(growth.dir);
-    const float front = float(roots.axis) + float(s.radius) * (d.x + d.y + d.z);
-    return front < (1.0f - growth.slope) * least - 1.5f * growth.base;
-}
-
-template <class Real>
 void Reference<Real>::considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
-                                  int leaving, bool leavingInside, BoxGrowth growth, HitR& hit,
+                                  int leaving, bool leavingInside, HitR& hit,
                                   std::uint32_t& hitOrder, Real& nearestOther, bool& doubt) {
     if (i == leaving && !leavingInside) return;
     RootsR roots;
     if (!sphereRoots(ray, s, roots, Real(scene.sceneExtent))) return;
-    if (growth.wide && rootsBeyondReach(roots, s, ray.origin, growth)) return;
     const Real margin = errorMargin * roots.tError;
     const Real nearMargin = errorMargin * roots.tErrorNear;
     const Real nearLow = std::max(roots.tNear - nearMargin, roots.axis - roots.spread);
@@ -118,12 +101,10 @@ BoxGrowth Reference<Real>::rayGrowth(const Buffers& scene, const RayR& ray, bool
     const Real u = roundoff;
     const Real extent = Real(scene.sceneExtent);
     const Real rounding = Real(16) * u * (sizeR(ray.origin) + extent);
-    const glm::vec3 dir(ray.dir);
-    if (uncertain) return {float(errorMargin * rounding), 0.0f, float(extent), dir, false};
+    if (uncertain) return {float(errorMargin * rounding), 0.0f, float(extent)};
     const BoxGrowth growth{float(errorMargin * (ray.originError + rounding)),
-                           float(errorMargin * ray.dirError), float(extent), dir, false};
-    if (growth.slope * growth.cap <= growth.base)
-        return {widestMargin(growth), 0.0f, 0.0f, dir, false};
+                           float(errorMargin * ray.dirError), float(extent)};
+    if (growth.slope * growth.cap <= growth.base) return {widestMargin(growth), 0.0f, 0.0f};
     return growth;
 }
 
@@ -138,9 +119,13 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool pri
     Real leastReach = realMax;
     bool narrowed = uncertain || !doubtCounts;
     BoxGrowth growth = rayGrowth(scene, ray, narrowed);
-    // The reach tests' slack is the base, which covers their float rounding only where the
-    // trace is in float too (in double the base is 2^29 times smaller).
-    growth.wide = std::is_same_v<Real, float> && growth.slope > RT_WIDE_SLOPE;
+    // A ray known only within a wide cone doubts at once (the kernel's reasons, reference.glsl).
+    if (!narrowed && growth.slope > RT_WIDE_SLOPE) {
+        doubt = true;
+        if (untilUncertain) return;
+        growth.slope = 0.0f;
+        narrowed = true;
+    }
     float margin = widestMargin(growth);
     const glm::vec3 origin(ray.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(ray.dir));
     float far = RT_FLOAT_MAX;
@@ -150,12 +135,11 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool pri
     while (nextSpheres(scene, cells, node, end, origin, inverseDir, -margin, far, growth, first,
                        count)) {
         for (std::uint32_t k = first; k < first + count; ++k)
-            considerHit(scene, ray, int(k), scene.spheres[k], leaving, leavingInside, growth,
-                        hit, hitOrder, nearestOther, doubt);
+            considerHit(scene, ray, int(k), scene.spheres[k], leaving, leavingInside, hit,
+                        hitOrder, nearestOther, doubt);
         if (!narrowed && doubt) {
             if (untilUncertain) return;
             growth.slope = 0.0f;
-            growth.wide = false;
             margin = growth.base;
             narrowed = true;
         }

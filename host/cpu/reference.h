@@ -62,11 +62,9 @@ struct Reference {
     // sceneExtent: the scene's (scene.sceneExtent); the shader reads it from its push constants.
     static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots,
                             Real sceneExtent = realMax);
-    static bool rootsBeyondReach(const RootsR& roots, const Sphere& s, Vec3 origin,
-                                 BoxGrowth growth);
     static void considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
-                            int leaving, bool leavingInside, BoxGrowth growth, HitR& hit,
-                            std::uint32_t& hitOrder, Real& nearestOther, bool& doubt);
+                            int leaving, bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
+                            Real& nearestOther, bool& doubt);
     static BoxGrowth rayGrowth(const Buffers& scene, const RayR& ray, bool uncertain);
     static void closestHit(const Buffers& scene, const RayR& ray, bool primary, int leaving,
                            bool leavingInside, bool uncertain, bool doubtCounts,

@@ -38,11 +38,9 @@ struct BoxGrowth {
     float base;
     float slope;
     float cap;
-    glm::vec3 dir;
-    bool wide;
 };
 
-inline BoxGrowth noGrowth() { return {0.0f, 0.0f, 0.0f, glm::vec3(0.0f), false}; }
+inline BoxGrowth noGrowth() { return {0.0f, 0.0f, 0.0f}; }
 
 inline float widestMargin(BoxGrowth growth) { return growth.base + growth.slope * growth.cap; }
 
@@ -50,16 +48,6 @@ inline float nodeMargin(const gpu::GpuNode& node, glm::vec3 origin, BoxGrowth gr
     if (growth.slope == 0.0f) return growth.base;
     const glm::vec3 reach = glm::max(glm::abs(node.lo - origin), glm::abs(node.hi - origin));
     return growth.base + growth.slope * std::min(reach.x + reach.y + reach.z, growth.cap);
-}
-
-inline bool beyondReach(const gpu::GpuNode& node, glm::vec3 origin, float exit, BoxGrowth growth) {
-    const glm::vec3 gaps = glm::max(node.lo - origin, origin - node.hi);
-    const float least = std::max(std::max(gaps.x, gaps.y), gaps.z) - growth.base;
-    if (exit < least - growth.base) return true;
-    if (growth.slope >= 1.0f) return false;
-    const glm::vec3 ahead =
-        glm::max((node.lo - origin) * growth.dir, (node.hi - origin) * growth.dir);
-    return ahead.x + ahead.y + ahead.z < (1.0f - growth.slope) * least - 2.0f * growth.base;
 }
 
 inline bool nextLeaf(std::span<const gpu::GpuNode> nodes, std::uint32_t sphereCount,
@@ -75,8 +63,7 @@ inline bool nextLeaf(std::span<const gpu::GpuNode> nodes, std::uint32_t sphereCo
     while (node < nodes.size()) {
         const gpu::GpuNode& n = nodes[node];
         const glm::vec2 span = boxSpan(n, origin, inverseDir, nodeMargin(n, origin, growth));
-        if (span.x > span.y || span.y < low || span.x > high ||
-            (growth.wide && beyondReach(n, origin, span.y, growth))) {
+        if (span.x > span.y || span.y < low || span.x > high) {
             node = n.skip;
         } else if (n.leaf == 0) {
             ++node;
