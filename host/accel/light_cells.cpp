@@ -104,6 +104,10 @@ LightCells buildLightCells(std::span<const Box> boxes, std::span<const glm::dvec
     const std::size_t tableSize = lights.size() * perLight;
     std::size_t total = tableSize + 1;
     if (total > maxEntries) return cells;
+    // The table's entry of light j's face and cell (x, y): lightCellOf's numbering.
+    const auto cellOf = [&](std::size_t j, int face, std::uint32_t x, std::uint32_t y) {
+        return j * perLight + (std::size_t(face) * across + y) * across + x;
+    };
     std::vector<std::uint32_t> counts(tableSize, 0);
     std::vector<Seen> seen;
     for (std::size_t j = 0; j < lights.size(); ++j)
@@ -118,7 +122,7 @@ LightCells buildLightCells(std::span<const Box> boxes, std::span<const glm::dvec
                 seen.push_back({j, face, k, span, near});
                 for (std::uint32_t y = span.y0; y <= span.y1; ++y)
                     for (std::uint32_t x = span.x0; x <= span.x1; ++x)
-                        ++counts[j * perLight + (std::size_t(face) * across + y) * across + x];
+                        ++counts[cellOf(j, face, x, y)];
             }
         }
     cells.across = across;
@@ -133,7 +137,7 @@ LightCells buildLightCells(std::span<const Box> boxes, std::span<const glm::dvec
     for (const Seen& s : seen)
         for (std::uint32_t y = s.span.y0; y <= s.span.y1; ++y)
             for (std::uint32_t x = s.span.x0; x <= s.span.x1; ++x) {
-                const std::size_t c = s.light * perLight + (std::size_t(s.face) * across + y) * across + x;
+                const std::size_t c = cellOf(s.light, s.face, x, y);
                 cells.entries[cells.entries[c].sphere - first + filled[c]++] = {.sphere = s.sphere,
                                                                                .nearZ = s.near};
             }
