@@ -84,12 +84,15 @@ TEST(PixelRun, OneSampleAtThePixelIsThatSampleAsAnAverageOfOne) {
         const Traced fast = trace([&](const cpu::PixelRun& run, const SampleLevels& levels) {
             return cpu::traceRun<float>(traceSample, run, levels, 0);
         }, {0u, y}, 640, gridLevels(1), false);
+        Traced averaged{std::vector<Rgb8>(640), std::vector<std::uint8_t>(640, 0xff), 0};
+        const cpu::PixelRun row{.first = {0u, y}, .count = 640, .rgb = averaged.rgb.data(),
+                                .flags = averaged.flags.data()};
         for (unsigned x = 0; x < 640; ++x) {
             const cpu::SampleSum<float> sum = cpu::samplePixel<float>(traceSample, {x, y}, gridLevels(1), 0);
             ASSERT_EQ(sum.samples, 1u);
-            const cpu::PackedPixel averaged = cpu::averagePixel(sum);
-            ASSERT_EQ(fast.rgb[x], averaged.rgb) << x << ", " << y;
-            ASSERT_EQ(fast.flags[x], averaged.flags) << x << ", " << y;
+            cpu::averagePixel(sum, row, x);
+            ASSERT_EQ(fast.rgb[x], averaged.rgb[x]) << x << ", " << y;
+            ASSERT_EQ(fast.flags[x], averaged.flags[x]) << x << ", " << y;
         }
     }
 }
