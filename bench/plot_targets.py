@@ -155,11 +155,14 @@ def target_beats_tutorial(rows):
     scenes = [s for s in scenes_of(rows, BENCHMARK_GROUPS) if ms(found, s, "tutorial", "own")]
     versus = worst((ratio(ms(found, s, p, m), ms(found, s, "tutorial", "own")), f"{s} {p} {m}")
                    for s in scenes for p in BACKENDS for m in ("seed", "auto"))
-    alone = worst((ratio(r["median_ms"], ms(found, r["scene"], "tutorial", "own")),
-                   f"{r['scene']} {r['method']}")
-                  for r in rows if r["group"] == "one-thread")
+    # Each method's worst apart: the twin's own per-ray cost (seed) and the default method's.
+    alone_of = {m: worst((ratio(r["median_ms"], ms(found, r["scene"], "tutorial", "own")), r["scene"])
+                         for r in rows if r["group"] == "one-thread" and r["method"] == m)
+                for m in ("seed", "auto")}
+    alone = worst((found[0], f"{found[1]} {m}") for m, found in alone_of.items() if found)
     figure = (f"worst backend ÷ tutorial (seed, auto): {ratio_text(versus)}; "
-              f"cpu on 1 thread ÷ tutorial: worst {ratio_text(alone)}")
+              f"cpu on 1 thread ÷ tutorial, worst: seed {ratio_text(alone_of['seed'])}, "
+              f"auto {ratio_text(alone_of['auto'])}")
     if versus is None or alone is None:
         return figure, "not measured"
     return figure, "met" if versus[0] < 1 and alone[0] <= 1.2 else "not met"

@@ -231,6 +231,35 @@ TEST(PlotTargets, SetsTheGpusAdaptiveCostBesideTheCpuTwins) {
     EXPECT_EQ(row[3], gpuWithin ? "**met**" : "**not met**") << row[2];
 }
 
+// 12.5's one-thread half, each method apart: the twin's own per-ray cost (seed) must not hide
+// behind the default method's (auto), nor auto's behind seed's. Worked out here from the CSV:
+// each method's largest one-thread time over the tutorial's on the same scene.
+TEST(PlotTargets, GivesEachMethodsOneThreadRatioToTheTutorial) {
+    const test::TemporaryDirectory directory;
+    const auto result = test::runProgram(python, {plot, targets, "--out", directory.path().string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::vector<std::string> row = tableRow(test::readText(directory / "tables.md"), "| 12.5 |");
+    ASSERT_EQ(row.size(), 4u);
+    const std::vector<CsvRow> rows = readRows(test::readText(targets));
+    std::map<std::string, double> tutorial;
+    for (const CsvRow& r : rows)
+        if (r.at("peer") == "tutorial" && r.at("spp") == "1") tutorial[r.at("scene")] = std::stod(r.at("median_ms"));
+    std::string expected = "cpu on 1 thread ÷ tutorial, worst:";
+    for (const char* method : {"seed", "auto"}) {
+        double most = 0;
+        std::string where;
+        for (const CsvRow& r : rows) {
+            if (r.at("group") != "one-thread" || r.at("method") != method) continue;
+            const double value = std::stod(r.at("median_ms")) / tutorial.at(r.at("scene"));
+            if (value > most) most = value, where = r.at("scene");
+        }
+        ASSERT_FALSE(where.empty()) << method;
+        expected += std::string(method == std::string("seed") ? " " : ", ") + method + " " +
+                    twoDecimals(most) + " (" + where + ")";
+    }
+    EXPECT_NE(row[2].find(expected), std::string::npos) << expected << "\n" << row[2];
+}
+
 TEST(PlotTargets, TablesAutoAgainstSeedAndRobustOnEveryScene) {
     const test::TemporaryDirectory directory;
     const auto result = test::runProgram(python, {plot, targets, "--out", directory.path().string()});
