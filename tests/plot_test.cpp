@@ -73,6 +73,15 @@ std::string fasterGpuOnMesa25(const std::string& csv, double speedUp) {
     return out;
 }
 
+// The targets table's row that starts with `start` ("| 12.4 |"), plotted from the fixture
+// (one driver); empty where plot.py failed or has no such row.
+std::vector<std::string> plottedTargetRow(const std::string& start) {
+    const test::TemporaryDirectory directory;
+    const auto result = test::runProgram(python, {plot, targets, "--out", directory.path().string()});
+    EXPECT_EQ(result.exitCode, 0) << result.err;
+    return tableRow(test::readText(directory / "tables.md"), start);
+}
+
 std::string twoDecimals(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%.2f", value);
@@ -197,10 +206,7 @@ TEST(PlotTargets, JudgesEachTargetPerDriverFromTheData) {
 // gpu cost (time over its rays times the 1-spp time) over the cpu's, worked out here from the
 // CSV; and the verdict still the issue's own measure.
 TEST(PlotTargets, SetsTheGpusAdaptiveCostBesideTheCpuTwins) {
-    const test::TemporaryDirectory directory;
-    const auto result = test::runProgram(python, {plot, targets, "--out", directory.path().string()});
-    ASSERT_EQ(result.exitCode, 0) << result.err;
-    const std::vector<std::string> row = tableRow(test::readText(directory / "tables.md"), "| 12.4 |");
+    const std::vector<std::string> row = plottedTargetRow("| 12.4 |");
     ASSERT_EQ(row.size(), 4u);
     std::map<std::pair<std::string, std::string>, CsvRow> one, adaptive;  // (peer, method)
     for (const CsvRow& r : readRows(test::readText(targets))) {
@@ -235,10 +241,7 @@ TEST(PlotTargets, SetsTheGpusAdaptiveCostBesideTheCpuTwins) {
 // behind the default method's (auto), nor auto's behind seed's. Worked out here from the CSV:
 // each method's largest one-thread time over the tutorial's on the same scene.
 TEST(PlotTargets, GivesEachMethodsOneThreadRatioToTheTutorial) {
-    const test::TemporaryDirectory directory;
-    const auto result = test::runProgram(python, {plot, targets, "--out", directory.path().string()});
-    ASSERT_EQ(result.exitCode, 0) << result.err;
-    const std::vector<std::string> row = tableRow(test::readText(directory / "tables.md"), "| 12.5 |");
+    const std::vector<std::string> row = plottedTargetRow("| 12.5 |");
     ASSERT_EQ(row.size(), 4u);
     const std::vector<CsvRow> rows = readRows(test::readText(targets));
     std::map<std::string, double> tutorial;
