@@ -159,7 +159,7 @@ def target_beats_tutorial(rows):
     alone_of = {m: worst((ratio(r["median_ms"], ms(found, r["scene"], "tutorial", "own")), r["scene"])
                          for r in rows if r["group"] == "one-thread" and r["method"] == m)
                 for m in ("seed", "auto")}
-    alone = worst((found[0], f"{found[1]} {m}") for m, found in alone_of.items() if found)
+    alone = worst((w[0], f"{w[1]} {m}") for m, w in alone_of.items() if w)
     figure = (f"worst backend ÷ tutorial (seed, auto): {ratio_text(versus)}; "
               f"cpu on 1 thread ÷ tutorial, worst: seed {ratio_text(alone_of['seed'])}, "
               f"auto {ratio_text(alone_of['auto'])}")

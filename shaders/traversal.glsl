@@ -39,7 +39,8 @@ vec2 boxSpan(GpuNode node, vec3 origin, vec3 inverseDir, float margin) {
 // How far a ray's boxes are grown: `base`, plus `slope` times how far the box reaches from the
 // ray's origin (at most `cap`). A ray whose direction is off by e strays from its line by e
 // times the distance along it, so a box near the origin needs far less than the scene's extent.
-// (A slope above RT_WIDE_SLOPE never walks: reference.glsl's closestHit doubts at once.)
+// (No walk is grown by a slope above RT_WIDE_SLOPE: reference.glsl's closestHit doubts at once
+// and walks float's own line instead.)
 struct BoxGrowth {
     float base;
     float slope;
