@@ -95,7 +95,7 @@ function(rt_add_method_kernels method)
 endfunction()
 
 rt_add_method_kernels(Seed RT_METHOD_SEED)
-rt_add_method_kernels(Robust RT_METHOD_REFERENCE)
+rt_add_method_kernels(Robust RT_METHOD_REFERENCE RT_PRIMARY_IN_DOUBLE)
 rt_add_method_kernels(Double RT_METHOD_REFERENCE RT_FLOAT64)
 rt_add_kernel(probeLoopLimitSpv probe_loop_limit.comp)
 
@@ -128,6 +128,7 @@ add_library(raytracer STATIC
   host/image/read_image.cpp
   host/image/write_image.cpp
   host/cpu/seed.cpp
+  host/cpu/primary_hit.cpp
   host/cpu/reference.cpp
   host/cpu/trace_pixel.cpp
   host/cpu/cpu_backend.cpp

@@ -51,6 +51,7 @@ RT_SHARED uvec2 tileCell(uint index) {
 #define RT_BINDING_COUNTERS 6
 #define RT_BINDING_SUMS 7
 #define RT_BINDING_CELLS 8       // primary rays' candidate lists, when the scene has them
+#define RT_BINDING_EXACT_SPHERES 9  // robust: its spheres in double, for primary rays
 #define RT_BINDING_PROBE_COUNTS 0  // shaders/probe_loop_limit.comp: its one buffer
 
 // Specialisation constants: the counts are constants of the compiled kernel, so its loops have
@@ -184,8 +185,9 @@ RT_STRUCT(GpuLight) {
     float pad1;
 };
 
-// The reference methods in double precision (built with RT_FLOAT64): the same fields.
-#if defined(__cplusplus) || defined(RT_FLOAT64)
+// The reference methods in double precision (built with RT_FLOAT64): the same fields; robust's
+// kernels read their spheres in double too, for primary rays (RT_PRIMARY_IN_DOUBLE).
+#if defined(__cplusplus) || defined(RT_FLOAT64) || defined(RT_PRIMARY_IN_DOUBLE)
 RT_STRUCT64(GpuSphereF64) {
     dvec3 center;
     double radius;

@@ -30,19 +30,38 @@ layout(push_constant) uniform Push { PushConstants push; };
 layout(binding = RT_BINDING_NODES) uniform textureBuffer nodeTexels;
 layout(binding = RT_BINDING_CELLS) uniform textureBuffer cellTexels;
 
+#if defined(RT_FLOAT64) || defined(RT_PRIMARY_IN_DOUBLE)
+// A double is two 32-bit halves, low first, as the host wrote it.
+dvec2 doublesOf(uvec4 t) { return dvec2(packDouble2x32(t.xy), packDouble2x32(t.zw)); }
+
+// A GpuSphereF64 from its first three texels (the fourth is padding).
+GpuSphereF64 sphereF64Of(uvec4 xy, uvec4 zr, uvec4 ids) {
+    const dvec2 zRadius = doublesOf(zr);
+    return GpuSphereF64(dvec3(doublesOf(xy), zRadius.x), zRadius.y, ids.x, ids.y, 0u, 0u, 0u, 0u,
+                        0u, 0u);
+}
+#endif
+
+#ifdef RT_PRIMARY_IN_DOUBLE
+// Robust's spheres again in double, in the same order, for its primary rays (primary_hit.glsl).
+layout(binding = RT_BINDING_EXACT_SPHERES) uniform utextureBuffer exactSphereTexels;
+
+GpuSphereF64 exactSphereAt(uint i) {
+    return sphereF64Of(texelFetch(exactSphereTexels, int(4u * i)),
+                       texelFetch(exactSphereTexels, int(4u * i + 1u)),
+                       texelFetch(exactSphereTexels, int(4u * i + 2u)));
+}
+#endif
+
 #ifdef RT_FLOAT64
 layout(binding = RT_BINDING_SPHERES) uniform utextureBuffer sphereTexels;
 layout(binding = RT_BINDING_MATERIALS) uniform utextureBuffer materialTexels;
 layout(binding = RT_BINDING_LIGHTS) uniform utextureBuffer lightTexels;
 
-// A double is two 32-bit halves, low first, as the host wrote it.
-dvec2 doublesOf(uvec4 t) { return dvec2(packDouble2x32(t.xy), packDouble2x32(t.zw)); }
-
 GpuSphereF64 sphereAt(uint i) {
-    const dvec2 xy = doublesOf(texelFetch(sphereTexels, int(4u * i)));
-    const dvec2 zr = doublesOf(texelFetch(sphereTexels, int(4u * i + 1u)));
-    const uvec4 ids = texelFetch(sphereTexels, int(4u * i + 2u));
-    return GpuSphereF64(dvec3(xy, zr.x), zr.y, ids.x, ids.y, 0u, 0u, 0u, 0u, 0u, 0u);
+    return sphereF64Of(texelFetch(sphereTexels, int(4u * i)),
+                       texelFetch(sphereTexels, int(4u * i + 1u)),
+                       texelFetch(sphereTexels, int(4u * i + 2u)));
 }
 
 GpuMaterialF64 materialAt(uint i) {

@@ -30,6 +30,7 @@ add_executable(raytrace_tests
   plot_test.cpp
   prepare_test.cpp
   primary_cells_test.cpp
+  primary_hit_test.cpp
   preview_state_test.cpp
   preview_test.cpp
   reference_test.cpp

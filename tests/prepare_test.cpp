@@ -1,6 +1,7 @@
 // host/scene/prepare.cpp: the start plane, the rebased frame and the bound on what further
 // bounces can add.
 #include "scene/prepare.h"
+#include "scene/random_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,29 @@ TEST(Prepare, TheRebasedFramePutsTheStartPlaneAtZero) {
     EXPECT_FLOAT_EQ(buffers.lights[0].position.z, float(-100 - buffers.startPlane));
     EXPECT_EQ(buffers.spheres[0].center.x, 50.0f);  // x and y stay pixel coordinates
     EXPECT_EQ(buffers.maxBounces, RT_MAX_BOUNCES);
+}
+
+TEST(Prepare, RobustKeepsItsSpheresInDoubleTooInItsOwnOrder) {
+    // With a tree the spheres come in its leaf order; the double copies (for primary rays,
+    // host/cpu/primary_hit.h) follow it, each the scene's sphere rebased in double.
+    const Scene scene = randomScene({.seed = 3, .spheres = 40, .width = 64, .height = 48});
+    const SceneBuffers buffers = prepareReference<float>(scene, Accel::cells);
+    ASSERT_FALSE(buffers.nodes.empty());
+    ASSERT_EQ(buffers.exactSpheres.size(), buffers.spheres.size());
+    bool reordered = false;
+    for (std::size_t k = 0; k < buffers.spheres.size(); ++k) {
+        const gpu::GpuSphereF64& exact = buffers.exactSpheres[k];
+        const Sphere& written = scene.spheres[buffers.spheres[k].order];
+        reordered |= buffers.spheres[k].order != k;
+        EXPECT_EQ(exact.order, buffers.spheres[k].order);
+        EXPECT_EQ(exact.materialId, written.materialId);
+        EXPECT_EQ(exact.center, written.center - glm::dvec3(0, 0, buffers.startPlane));
+        EXPECT_EQ(exact.radius, written.radius);
+        EXPECT_EQ(glm::vec3(exact.center), buffers.spheres[k].center);
+    }
+    EXPECT_TRUE(reordered);
+    EXPECT_TRUE(prepareReference<double>(scene).exactSpheres.empty());
+    EXPECT_TRUE(prepareSeed(scene).exactSpheres.empty());
 }
 
 TEST(Prepare, TheRemainingBoundIsLightTimesBrightestDiffuseOverOneMinusTheMaxReflection) {

@@ -43,9 +43,9 @@ TEST(RenderMemory, CountsTheScene) {
     Scene scene = sized(1, 1);
     const auto empty = renderMemoryBytes(scene, ImageFormat::tga);
     scene.spheres.resize(1000);
-    // Without a tree (the next test counts it).
+    // Without a tree (the next test counts it); robust's copy in double too.
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::none) - empty,
-              1000 * (sizeof(Sphere) + sizeof(gpu::GpuSphere)));
+              1000 * (sizeof(Sphere) + sizeof(gpu::GpuSphere) + sizeof(gpu::GpuSphereF64)));
 }
 
 TEST(RenderMemory, CountsTheTreeAndThePrimaryCellsOfTwoVariants) {

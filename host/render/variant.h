@@ -100,4 +100,9 @@ decltype(auto) visitVariant(Variant v, F&& f) {
 template <class Row>
 inline constexpr bool needsFloat64 = std::is_same_v<typename Row::Real, double>;
 
+// Whether a row's kernel needs the device's shaderFloat64: double's, and robust's, whose primary
+// rays meet the spheres in double (shaders/primary_hit.glsl).
+template <class Row>
+inline constexpr bool kernelNeedsFloat64 = needsFloat64<Row> || Row::variant == Variant::robust;
+
 }  // namespace rt

@@ -93,6 +93,15 @@ SceneBuffersOf<Real> prepareReference(const Scene& scene, Accel accel) {
         buffers.lights.push_back({.position = rebase<Vec>(l.position, buffers.startPlane),
                                   .intensity = Vec(l.intensity)});
     accelerate(buffers, std::is_same_v<Real, float> ? Variant::robust : Variant::float64, accel);
+    if constexpr (std::is_same_v<Real, float>)
+        for (const auto& s : buffers.spheres) {
+            const Sphere& exact = scene.spheres[s.order];
+            buffers.exactSpheres.push_back(
+                {.center = rebase<glm::dvec3>(exact.center, buffers.startPlane),
+                 .radius = exact.radius,
+                 .materialId = s.materialId,
+                 .order = s.order});
+        }
     return buffers;
 }
 

@@ -50,6 +50,9 @@ struct SceneBuffersOf {
     float lightMargin = 0;
     std::vector<gpu::GpuCellEntry> cells;
     float sceneExtent = 0;  // the diagonal of the scene's bounds and of the start rectangle
+    // Robust only: the spheres again in double, in the order of `spheres`, for primary rays' hits
+    // (shaders/primary_hit.glsl); the boxes and cells above, grown by float's rounding, hold them.
+    std::vector<gpu::GpuSphereF64> exactSpheres;
 };
 
 using SceneBuffers = SceneBuffersOf<float>;

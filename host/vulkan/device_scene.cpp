@@ -7,7 +7,7 @@ namespace rt::vulkan {
 
 vk::raii::DescriptorPool DeviceScene::createPool(const Context& context) {
     const std::array sizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eUniformTexelBuffer,
-                                                  .descriptorCount = 5},
+                                                  .descriptorCount = 6},
                            vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer,
                                                   .descriptorCount = 4}};
     return vk::raii::DescriptorPool(
@@ -37,7 +37,8 @@ void DeviceScene::bind(const Context& context) {
                             std::pair{RT_BINDING_MATERIALS, &this->texels.materials},
                             std::pair{RT_BINDING_LIGHTS, &this->texels.lights},
                             std::pair{RT_BINDING_NODES, &this->texels.nodes},
-                            std::pair{RT_BINDING_CELLS, &this->texels.cells}};
+                            std::pair{RT_BINDING_CELLS, &this->texels.cells},
+                            std::pair{RT_BINDING_EXACT_SPHERES, &this->texels.exactSpheres}};
     const std::array storage{std::pair{RT_BINDING_PIXELS, &pixels},
                              std::pair{RT_BINDING_PIXEL_LIST, &pixelList},
                              std::pair{RT_BINDING_COUNTERS, &counters},

@@ -43,12 +43,14 @@ struct SceneTexels {
           lights(context, scene.lights, sceneFormat<Real>),
           nodes(context, scene.nodes, vk::Format::eR32G32B32A32Sfloat),
           cells(context, withCells ? scene.cells : std::vector<gpu::GpuCellEntry>{},
-                vk::Format::eR32G32Sfloat) {
+                vk::Format::eR32G32Sfloat),
+          exactSpheres(context, scene.exactSpheres, vk::Format::eR32G32B32A32Uint) {
     } catch (const vk::SystemError& error) {
         throwDeviceError("allocating the scene's buffers on the GPU", error);
     }
 
     TexelBuffer spheres, materials, lights, nodes, cells;
+    TexelBuffer exactSpheres;  // robust's, for its primary rays (one unread element elsewhere)
 
 private:
     template <class Real>

@@ -61,9 +61,15 @@ private:
     // refine pass over the pixels whose neighbours differ; after each, the pixels it left.
     template <class Row>
     void renderPasses(Row) {
-        if (needsFloat64<Row> && !device_.quirks.float64)
-            throw InputError("--method double needs shaderFloat64, which " + context_.info.name +
-                             " does not have (--method auto or --backend cpu work without it)");
+        if (kernelNeedsFloat64<Row> && !device_.quirks.float64) {
+            if (needsFloat64<Row>)
+                throw InputError("--method double needs shaderFloat64, which " +
+                                 context_.info.name +
+                                 " does not have (--method auto or --backend cpu work without it)");
+            renderOnCpu("robust's kernel (primary rays in double) needs shaderFloat64, which " +
+                        context_.info.name + " lacks");
+            return;
+        }
         Leftovers left;
         renderTiles<Row>(firstPass(sampling_), left);
         finish(left, firstPass(sampling_));
@@ -71,6 +77,19 @@ private:
         left = {};
         renderList<Row>(refineList(), adaptiveLevels(), left, false);
         finish(left, adaptiveLevels());
+    }
+
+    // Every pixel of the band on the CPU twin, as the whole plan traces it (the same bytes): for
+    // a device that cannot run the plan's kernel.
+    void renderOnCpu(const std::string& why) {
+        std::vector<std::uint32_t> all;
+        for (int y = 0; y < job_.image.height; ++y)
+            for (int x = 0; x < job_.image.width; ++x)
+                all.push_back(gpu::packPosition(unsigned(x), unsigned(y + job_.rows.first)));
+        withPlanRun(job_.prepared, sampling_.threshold, [&](const auto& planRun) {
+            finishOnCpu(all, firstPass(sampling_), planRun, why);
+            if (sampling_.adaptive) finishOnCpu(refineList(), adaptiveLevels(), planRun, why);
+        });
     }
 
     // The pixels a pass left: those the plan traces again, then those the device could not
@@ -127,7 +146,8 @@ private:
         const Scene& scene = job_.scene();
         const std::uint64_t texelsPerSphere = sizeof(typename GpuTypes<Real>::Sphere) / 16;
         const std::uint64_t texels =
-            std::max(buffers.spheres.size() * texelsPerSphere, buffers.nodes.size() * 2);
+            std::max({buffers.spheres.size() * texelsPerSphere, buffers.nodes.size() * 2,
+                      buffers.exactSpheres.size() * (sizeof(gpu::GpuSphereF64) / 16)});
         if (texels > device_.quirks.maxTexelBufferElements)
             throw InputError(scene.source + ": " + std::to_string(buffers.spheres.size()) +
                              " spheres need " + std::to_string(texels) + " texels; " +

@@ -17,6 +17,7 @@ vk::raii::DescriptorSetLayout createSetLayout(const Context& context) {
                            std::pair{RT_BINDING_LIGHTS, Type::eUniformTexelBuffer},
                            std::pair{RT_BINDING_NODES, Type::eUniformTexelBuffer},
                            std::pair{RT_BINDING_CELLS, Type::eUniformTexelBuffer},
+                           std::pair{RT_BINDING_EXACT_SPHERES, Type::eUniformTexelBuffer},
                            std::pair{RT_BINDING_PIXELS, Type::eStorageBuffer},
                            std::pair{RT_BINDING_PIXEL_LIST, Type::eStorageBuffer},
                            std::pair{RT_BINDING_COUNTERS, Type::eStorageBuffer},
