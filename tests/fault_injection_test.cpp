@@ -272,6 +272,53 @@ TEST(FaultInjectionBands, ABandShortOfMemoryMidImageGoesOnInSmallerBands) {
     EXPECT_TRUE(test::readText(folder.path() / "banded.tga") == test::readText(folder.path() / "whole.tga"));
 }
 
+// A device without shaderFloat64 (the layer hides it) cannot run robust's kernels, whose
+// primary rays meet the spheres in double: robust and auto trace every pixel on the CPU twin
+// instead, with a note and the CPU's very bytes, and no validation message (a kernel with
+// Float64 on that device would raise one); double is refused; seed stays on the device.
+TEST(FaultInjectionFeatures, WithoutFloat64RobustAndAutoRenderOnTheCpuTwin) {
+    const Layer layer;
+    const SceneFolder folder;
+    test::Environment environment = layer.environment();
+    environment["RT_FAULT_NO_FLOAT64"] = "1";
+    const std::string note = "robust's kernel (primary rays in double) needs shaderFloat64";
+    for (const std::vector<std::string>& sampling : {std::vector<std::string>{"--spp", "1"},
+                                                    std::vector<std::string>{"--spp", "adaptive"}})
+        for (const std::string& method : {std::string("robust"), std::string("auto")}) {
+            const std::string what = method + " " + sampling[1];
+            const std::vector<std::string> options{"--method", method, sampling[0], sampling[1]};
+            const auto run = [&](const std::string& output, const std::vector<std::string>& more,
+                                 const test::Environment& env) {
+                std::vector<std::string> arguments{folder.scene().string(),
+                                                   (folder.path() / output).string()};
+                arguments.insert(arguments.end(), options.begin(), options.end());
+                arguments.insert(arguments.end(), more.begin(), more.end());
+                return test::runRaytrace(arguments, env);
+            };
+            const test::ProcessResult gpu = run("gpu.tga", {"--validate", "--stats"}, environment);
+            ASSERT_EQ(gpu.exitCode, 0) << what << ": " << gpu.err;
+            EXPECT_EQ(gpu.err, "") << what;
+            EXPECT_NE(gpu.out.find(note), std::string::npos) << what << ": " << gpu.out;
+            ASSERT_EQ(run("cpu.tga", {"--backend", "cpu"}, {}).exitCode, 0) << what;
+            EXPECT_TRUE(test::readText(folder.path() / "gpu.tga") ==
+                        test::readText(folder.path() / "cpu.tga"))
+                << what << ": other bytes than the CPU's";
+        }
+    const test::ProcessResult refused = test::runRaytrace(
+        {folder.scene().string(), (folder.path() / "double.tga").string(), "--method", "double"},
+        environment);
+    EXPECT_EQ(refused.exitCode, 2);  // bad input: host/base/exit_code.h
+    EXPECT_NE(refused.err.find("--method double needs shaderFloat64"), std::string::npos)
+        << refused.err;
+    const test::ProcessResult seed = test::runRaytrace(
+        {folder.scene().string(), (folder.path() / "seed.tga").string(), "--method", "seed",
+         "--validate", "--stats"},
+        environment);
+    EXPECT_EQ(seed.exitCode, 0) << seed.err;
+    EXPECT_EQ(seed.err, "");
+    EXPECT_EQ(seed.out.find("shaderFloat64"), std::string::npos) << seed.out;
+}
+
 #if RT_HAS_PREVIEW
 
 // An X server, the layer and the small scene: what a preview under faults runs on.

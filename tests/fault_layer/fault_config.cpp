@@ -125,4 +125,12 @@ std::string countReport() {
     return report + s.injected;
 }
 
+bool hideFloat64() {
+    static const bool hide = [] {
+        const char* value = std::getenv("RT_FAULT_NO_FLOAT64");
+        return value && std::string_view(value) == "1";
+    }();
+    return hide;
+}
+
 }  // namespace rt::fault

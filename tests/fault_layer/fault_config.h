@@ -3,6 +3,8 @@
 //                                      whole process) with RESULT; N+ fails it and every later one
 //   RT_FAULT_COUNT=FILE                at each vkDestroyInstance, write every intercepted
 //                                      function's calls so far, and the faults injected, to FILE
+//   RT_FAULT_NO_FLOAT64=1              vkGetPhysicalDeviceFeatures says no shaderFloat64, as on a
+//                                      device without it
 // Kept apart from the layer's Vulkan plumbing so that the rules are in one small file.
 #pragma once
 
@@ -39,5 +41,7 @@ std::string_view nameOf(VkResult result);
 std::optional<VkResult> countCall(std::size_t function);
 // Every function's count and the faults injected, as the count file holds them.
 std::string countReport();
+// RT_FAULT_NO_FLOAT64: the device is to seem to have no shaderFloat64.
+bool hideFloat64();
 
 }  // namespace rt::fault

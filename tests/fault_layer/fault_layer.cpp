@@ -32,6 +32,7 @@ struct InstanceData {
     VkInstance instance = VK_NULL_HANDLE;
     PFN_vkGetInstanceProcAddr next = nullptr;
     PFN_vkDestroyInstance destroyInstance = nullptr;
+    PFN_vkGetPhysicalDeviceFeatures getPhysicalDeviceFeatures = nullptr;
 };
 
 struct DeviceData {
@@ -232,7 +233,9 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateInstance(const VkInstanceCreateInfo* info,
     const VkResult result = create(info, allocator, instance);
     if (result != VK_SUCCESS) return result;
     InstanceData data{.instance = *instance, .next = next,
-                      .destroyInstance = reinterpret_cast<PFN_vkDestroyInstance>(next(*instance, "vkDestroyInstance"))};
+                      .destroyInstance = reinterpret_cast<PFN_vkDestroyInstance>(next(*instance, "vkDestroyInstance")),
+                      .getPhysicalDeviceFeatures = reinterpret_cast<PFN_vkGetPhysicalDeviceFeatures>(
+                          next(*instance, "vkGetPhysicalDeviceFeatures"))};
     const std::lock_guard lock(mutex);
     instances[keyOf(*instance)] = data;
     return VK_SUCCESS;
@@ -301,6 +304,17 @@ VKAPI_ATTR void VKAPI_CALL DestroyDevice(VkDevice device, const VkAllocationCall
     destroy(device, allocator);
 }
 
+VKAPI_ATTR void VKAPI_CALL GetPhysicalDeviceFeatures(VkPhysicalDevice physicalDevice,
+                                                     VkPhysicalDeviceFeatures* features) {
+    PFN_vkGetPhysicalDeviceFeatures below = nullptr;
+    {
+        const std::lock_guard lock(mutex);
+        below = instances.at(keyOf(physicalDevice)).getPhysicalDeviceFeatures;
+    }
+    below(physicalDevice, features);
+    if (hideFloat64()) features->shaderFloat64 = VK_FALSE;
+}
+
 #define RT_INTERCEPT(name, function) \
     if (std::strcmp(requested, name) == 0) return reinterpret_cast<PFN_vkVoidFunction>(function)
 
@@ -337,6 +351,7 @@ VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetInstanceProcAddr(VkInstance instance
     RT_INTERCEPT("vkCreateInstance", CreateInstance);
     RT_INTERCEPT("vkDestroyInstance", DestroyInstance);
     RT_INTERCEPT("vkCreateDevice", CreateDevice);
+    RT_INTERCEPT("vkGetPhysicalDeviceFeatures", GetPhysicalDeviceFeatures);
     if (!instance) return nullptr;
     PFN_vkGetInstanceProcAddr next = nullptr;
     {
