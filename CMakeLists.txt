@@ -95,7 +95,8 @@ function(rt_add_method_kernels method)
 endfunction()
 
 rt_add_method_kernels(Seed RT_METHOD_SEED)
-rt_add_method_kernels(Robust RT_METHOD_REFERENCE RT_PRIMARY_IN_DOUBLE)
+rt_add_method_kernels(Robust RT_METHOD_REFERENCE)
+rt_add_method_kernels(RobustExact RT_METHOD_REFERENCE RT_PRIMARY_IN_DOUBLE)
 rt_add_method_kernels(Double RT_METHOD_REFERENCE RT_FLOAT64)
 rt_add_kernel(probeLoopLimitSpv probe_loop_limit.comp)
 

@@ -10,6 +10,8 @@
 // - where the memory for a band's buffers ran out: the band rendered again in smaller bands,
 //   exit 0, the very bytes of a render without the fault, and --stats saying so.
 #include "scene/parse.h"
+#include "scene/random_scene.h"
+#include "scene/scene_text.h"
 #include "support.h"
 #include "xvfb.h"
 
@@ -272,13 +274,16 @@ TEST(FaultInjectionBands, ABandShortOfMemoryMidImageGoesOnInSmallerBands) {
     EXPECT_TRUE(test::readText(folder.path() / "banded.tga") == test::readText(folder.path() / "whole.tga"));
 }
 
-// A device without shaderFloat64 (the layer hides it) cannot run robust's kernels, whose
-// primary rays meet the spheres in double: robust and auto trace every pixel on the CPU twin
-// instead, with a note and the CPU's very bytes, and no validation message (a kernel with
-// Float64 on that device would raise one); double is refused; seed stays on the device.
+// A device without shaderFloat64 (the layer hides it) cannot run robust's kernels that find
+// primary hits again in double (a scene of 8 spheres or more): robust and auto trace every pixel
+// of such a scene on the CPU twin instead, with a note and the CPU's very bytes, and no
+// validation message (a kernel with Float64 on that device would raise one); the 3 spheres of
+// the small scene stay on the device; double is refused; seed stays on the device.
 TEST(FaultInjectionFeatures, WithoutFloat64RobustAndAutoRenderOnTheCpuTwin) {
     const Layer layer;
     const SceneFolder folder;
+    const std::filesystem::path many = folder.path() / "many.txt";
+    test::writeText(many, sceneText(randomScene({.seed = 5, .spheres = 12, .width = 32, .height = 24})));
     test::Environment environment = layer.environment();
     environment["RT_FAULT_NO_FLOAT64"] = "1";
     const std::string note = "robust's kernel (primary rays in double) needs shaderFloat64";
@@ -289,8 +294,7 @@ TEST(FaultInjectionFeatures, WithoutFloat64RobustAndAutoRenderOnTheCpuTwin) {
             const std::vector<std::string> options{"--method", method, sampling[0], sampling[1]};
             const auto run = [&](const std::string& output, const std::vector<std::string>& more,
                                  const test::Environment& env) {
-                std::vector<std::string> arguments{folder.scene().string(),
-                                                   (folder.path() / output).string()};
+                std::vector<std::string> arguments{many.string(), (folder.path() / output).string()};
                 arguments.insert(arguments.end(), options.begin(), options.end());
                 arguments.insert(arguments.end(), more.begin(), more.end());
                 return test::runRaytrace(arguments, env);
@@ -304,6 +308,13 @@ TEST(FaultInjectionFeatures, WithoutFloat64RobustAndAutoRenderOnTheCpuTwin) {
                         test::readText(folder.path() / "cpu.tga"))
                 << what << ": other bytes than the CPU's";
         }
+    const test::ProcessResult few = test::runRaytrace(
+        {folder.scene().string(), (folder.path() / "few.tga").string(), "--method", "auto",
+         "--validate", "--stats"},
+        environment);
+    EXPECT_EQ(few.exitCode, 0) << few.err;
+    EXPECT_EQ(few.err, "");
+    EXPECT_EQ(few.out.find(note), std::string::npos) << few.out;
     const test::ProcessResult refused = test::runRaytrace(
         {folder.scene().string(), (folder.path() / "double.tga").string(), "--method", "double"},
         environment);

@@ -68,6 +68,11 @@ TEST(Prepare, RobustKeepsItsSpheresInDoubleTooInItsOwnOrder) {
         EXPECT_EQ(glm::vec3(exact.center), buffers.spheres[k].center);
     }
     EXPECT_TRUE(reordered);
+    // Without a tree too (the bytes must not depend on it); below primaryInDoubleFrom, none.
+    EXPECT_EQ(prepareReference<float>(scene, Accel::none).exactSpheres.size(), scene.spheres.size());
+    Scene few = scene;
+    few.spheres.resize(primaryInDoubleFrom - 1);
+    EXPECT_TRUE(prepareReference<float>(few, Accel::cells).exactSpheres.empty());
     EXPECT_TRUE(prepareReference<double>(scene).exactSpheres.empty());
     EXPECT_TRUE(prepareSeed(scene).exactSpheres.empty());
 }

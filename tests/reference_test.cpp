@@ -93,11 +93,11 @@ TEST(Reference, TheSphereARayLeavesIsExcludedExactly) {
     const Exact::RayR up{g.point, {0, 1, 0}, 0, 0};
     Exact::HitR hit;
     bool doubt = false;
-    Exact::closestHit(g.scene, std::span(g.scene.spheres), up, false, 0, false, false, true, false, hit, doubt);  // leaving sphere 0 upwards
+    Exact::closestHit(g.scene, up, false, 0, false, false, true, false, hit, doubt);  // leaving sphere 0 upwards
     EXPECT_EQ(hit.sphere, 1);
     EXPECT_NEAR(hit.t, Gap::gap, 1e-12);
     const Exact::RayR down{g.point, {0, -1, 0}, 0, 0};  // as if it left sphere 1 downwards
-    Exact::closestHit(g.scene, std::span(g.scene.spheres), down, false, 1, false, false, true, false, hit, doubt);
+    Exact::closestHit(g.scene, down, false, 1, false, false, true, false, hit, doubt);
     EXPECT_EQ(hit.sphere, 0);
     EXPECT_EQ(hit.inside, true);  // it starts on sphere 0's surface: the far root, 20 below
     EXPECT_NEAR(hit.t, 20, 1e-9);
@@ -183,7 +183,7 @@ TEST(Reference, ARayKnownOnlyWithinAWideConeDoubtsAtOnce) {
         const glm::vec3 origin = buffers.spheres[k].center - glm::vec3(0, 0, 20);
         const auto nearest = [&](float dirError, bool untilUncertain, bool& doubt) {
             Robust::HitR hit;
-            Robust::closestHit(buffers, std::span(buffers.spheres), {origin, {0, 0, 1}, 0.0f, dirError}, false, -1, false, false,
+            Robust::closestHit(buffers, {origin, {0, 0, 1}, 0.0f, dirError}, false, -1, false, false,
                                true, untilUncertain, hit, doubt);
             return hit;
         };

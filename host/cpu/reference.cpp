@@ -68,12 +68,12 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
 }
 
 template <class Real>
-void Reference<Real>::considerHit(float sceneExtent, const RayR& ray, int i, const Sphere& s,
+void Reference<Real>::considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
                                   int leaving, bool leavingInside, HitR& hit,
                                   std::uint32_t& hitOrder, Real& nearestOther, bool& doubt) {
     if (i == leaving && !leavingInside) return;
     RootsR roots;
-    if (!sphereRoots(ray, s, roots, Real(sceneExtent))) return;
+    if (!sphereRoots(ray, s, roots, Real(scene.sceneExtent))) return;
     const Real margin = errorMargin * roots.tError;
     const Real nearMargin = errorMargin * roots.tErrorNear;
     const Real nearLow = std::max(roots.tNear - nearMargin, roots.axis - roots.spread);
@@ -99,9 +99,9 @@ void Reference<Real>::considerHit(float sceneExtent, const RayR& ray, int i, con
 }
 
 template <class Real>
-BoxGrowth Reference<Real>::rayGrowth(float sceneExtent, const RayR& ray, bool uncertain) {
+BoxGrowth Reference<Real>::rayGrowth(const Buffers& scene, const RayR& ray, bool uncertain) {
     const Real u = roundoff;
-    const Real extent = Real(sceneExtent);
+    const Real extent = Real(scene.sceneExtent);
     const Real rounding = Real(16) * u * (sizeR(ray.origin) + extent);
     if (uncertain) return {float(errorMargin * rounding), 0.0f, float(extent)};
     const BoxGrowth growth{float(errorMargin * (ray.originError + rounding)),
@@ -111,18 +111,16 @@ BoxGrowth Reference<Real>::rayGrowth(float sceneExtent, const RayR& ray, bool un
 }
 
 template <class Real>
-template <class Walked>
-void Reference<Real>::closestHit(const Walked& scene, std::span<const Sphere> spheres,
-                                 const RayR& ray, bool primary, int leaving, bool leavingInside,
-                                 bool uncertain, bool doubtCounts, bool untilUncertain, HitR& hit,
-                                 bool& doubt) {
+void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool primary, int leaving,
+                                 bool leavingInside, bool uncertain, bool doubtCounts,
+                                 bool untilUncertain, HitR& hit, bool& doubt) {
     doubt = false;
     hit = HitR{};
     std::uint32_t hitOrder = 0;
     Real nearestOther = realMax;
     Real leastReach = realMax;
     bool narrowed = uncertain || !doubtCounts;
-    BoxGrowth growth = rayGrowth(scene.sceneExtent, ray, narrowed);
+    BoxGrowth growth = rayGrowth(scene, ray, narrowed);
     // A ray known only within a wide cone doubts at once (the kernel's reasons, reference.glsl).
     if (!narrowed && growth.slope > RT_WIDE_SLOPE) {
         doubt = true;
@@ -139,7 +137,7 @@ void Reference<Real>::closestHit(const Walked& scene, std::span<const Sphere> sp
     while (nextSpheres(scene, cells, node, end, origin, inverseDir, -margin, far, growth, first,
                        count)) {
         for (std::uint32_t k = first; k < first + count; ++k)
-            considerHit(scene.sceneExtent, ray, int(k), spheres[k], leaving, leavingInside, hit,
+            considerHit(scene, ray, int(k), scene.spheres[k], leaving, leavingInside, hit,
                         hitOrder, nearestOther, doubt);
         if (!narrowed && doubt) {
             if (untilUncertain) return;
@@ -163,7 +161,7 @@ bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real
                                glm::vec3 fromLight, bool uncertain, bool& doubt) {
     doubt = false;
     bool blocked = false;
-    const BoxGrowth growth = rayGrowth(scene.sceneExtent, shadowRay, uncertain);
+    const BoxGrowth growth = rayGrowth(scene, shadowRay, uncertain);
     const float margin = widestMargin(growth);
     const glm::vec3 origin(shadowRay.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(shadowRay.dir));
     std::uint32_t node = 0, end = 0, first, count;
@@ -255,24 +253,25 @@ auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position,
     bool leavingInside = false;
     bool uncertain = false;
     Real colourError = Real(0);
-    HitR hit;
-    bool doubt;
-    // Another hit would change at most what this path still carries.
-    bool doubtCounts = maxChannel(Vec3(scene.remainingBound)) * Real(255) >= Real(1);
-    Vec3 point, n;
-    Real pointError, nError;
-    // The primary ray's hit, before the loop: a kernel's branch costs both sides on lavapipe 22.3.
-    // Robust meets it in double (cpu/primary_hit.h, the kernel's RT_PRIMARY_IN_DOUBLE), with its
-    // point and normal.
-    bool surfaceKnown = std::is_same_v<Real, float>;
-    if constexpr (std::is_same_v<Real, float>)
-        closestPrimaryHit(scene, position, doubtCounts, untilUncertain, hit, doubt, point, n,
-                          pointError, nError);
-    else
-        closestHit(scene, std::span(scene.spheres), ray, true, leaving, leavingInside, uncertain,
-                   doubtCounts, untilUncertain, hit, doubt);
-    unsigned bounce = 0;
-    for (;;) {
+    unsigned bounce;
+    for (bounce = 0; bounce < scene.maxBounces; ++bounce) {
+        HitR hit;
+        bool doubt;
+        const bool doubtCounts =
+            coef * maxChannel(Vec3(scene.remainingBound)) * Real(255) >= Real(1);
+        closestHit(scene, ray, bounce == 0, leaving, leavingInside, uncertain, doubtCounts,
+                   untilUncertain, hit, doubt);
+        Vec3 point, n;
+        Real pointError, nError;
+        bool surfaceKnown = false;
+        // Robust's primary hit again in double (cpu/primary_hit.h, the kernel's
+        // RT_PRIMARY_IN_DOUBLE), in a scene of many spheres: its point and normal.
+        if constexpr (std::is_same_v<Real, float>)
+            if (bounce == 0 && hit.sphere >= 0 && !scene.exactSpheres.empty()) {
+                surfaceKnown =
+                    exactPrimarySurface(scene, position, hit, point, n, pointError, nError);
+                if (!surfaceKnown) doubt = true;
+            }
         if (doubt && doubtCounts) uncertain = true;
         if (hit.sphere < 0 || (uncertain && untilUncertain)) break;
 
@@ -283,7 +282,6 @@ auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position,
             pointError = hit.tError + u * sizeR(point);
             nError = (pointError + u * (sizeR(point) + sizeR(s.center))) / s.radius + Real(2) * u;
         }
-        surfaceKnown = false;
         const Material& m = scene.materials[s.materialId];
         colour += directLight(scene, point, pointError, n, nError, hit.sphere, m, coef,
                               colourError, uncertain);
@@ -297,10 +295,6 @@ auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position,
         ray = RayR{point, normalizeR(ray.dir - reflet * n), pointError, dirError};
         leaving = hit.sphere;
         leavingInside = hit.inside;
-        if (++bounce == scene.maxBounces) break;
-        doubtCounts = coef * maxChannel(Vec3(scene.remainingBound)) * Real(255) >= Real(1);
-        closestHit(scene, std::span(scene.spheres), ray, false, leaving, leavingInside, uncertain,
-                   doubtCounts, untilUncertain, hit, doubt);
     }
     flags = bounce == scene.maxBounces ? RT_FLAG_BOUNCE_CAP : 0u;
     if (uncertain || errorMargin * colourError * Real(255) >= Real(1)) flags |= RT_FLAG_UNCERTAIN;
@@ -309,15 +303,5 @@ auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position,
 
 template struct Reference<float>;
 template struct Reference<double>;
-// Each over its own buffers, and double over robust's for its primary rays.
-template void Reference<float>::closestHit(const SceneBuffers&, std::span<const gpu::GpuSphere>,
-                                           const RayR&, bool, int, bool, bool, bool, bool, HitR&,
-                                           bool&);
-template void Reference<double>::closestHit(const SceneBuffers64&,
-                                            std::span<const gpu::GpuSphereF64>, const RayR&, bool,
-                                            int, bool, bool, bool, bool, HitR&, bool&);
-template void Reference<double>::closestHit(const SceneBuffers&, std::span<const gpu::GpuSphereF64>,
-                                            const RayR&, bool, int, bool, bool, bool, bool, HitR&,
-                                            bool&);
 
 }  // namespace rt::cpu

@@ -14,7 +14,6 @@
 
 #include <cstdint>
 #include <limits>
-#include <span>
 
 namespace rt::cpu {
 
@@ -63,16 +62,13 @@ struct Reference {
     // sceneExtent: the scene's (scene.sceneExtent); the shader reads it from its push constants.
     static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots,
                             Real sceneExtent = realMax);
-    static void considerHit(float sceneExtent, const RayR& ray, int i, const Sphere& s,
+    static void considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
                             int leaving, bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
                             Real& nearestOther, bool& doubt);
-    static BoxGrowth rayGrowth(float sceneExtent, const RayR& ray, bool uncertain);
-    // Walked: the buffers whose tree and cells the walk takes, Buffers, or robust's for its
-    // primary rays in double (cpu/primary_hit.h), whose `spheres` are then its exactSpheres.
-    template <class Walked>
-    static void closestHit(const Walked& scene, std::span<const Sphere> spheres, const RayR& ray,
-                           bool primary, int leaving, bool leavingInside, bool uncertain,
-                           bool doubtCounts, bool untilUncertain, HitR& hit, bool& doubt);
+    static BoxGrowth rayGrowth(const Buffers& scene, const RayR& ray, bool uncertain);
+    static void closestHit(const Buffers& scene, const RayR& ray, bool primary, int leaving,
+                           bool leavingInside, bool uncertain, bool doubtCounts,
+                           bool untilUncertain, HitR& hit, bool& doubt);
     static bool occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
                          Real distanceError, int leaving, std::uint32_t light,
                          glm::vec3 fromLight, bool uncertain, bool& doubt);
@@ -89,14 +85,5 @@ struct Reference {
 
 extern template struct Reference<float>;
 extern template struct Reference<double>;
-extern template void Reference<float>::closestHit(const SceneBuffers&,
-                                                  std::span<const gpu::GpuSphere>, const RayR&,
-                                                  bool, int, bool, bool, bool, bool, HitR&, bool&);
-extern template void Reference<double>::closestHit(const SceneBuffers64&,
-                                                   std::span<const gpu::GpuSphereF64>, const RayR&,
-                                                   bool, int, bool, bool, bool, bool, HitR&, bool&);
-extern template void Reference<double>::closestHit(const SceneBuffers&,
-                                                   std::span<const gpu::GpuSphereF64>, const RayR&,
-                                                   bool, int, bool, bool, bool, bool, HitR&, bool&);
 
 }  // namespace rt::cpu

@@ -58,9 +58,11 @@ std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sa
                                    : 0;
     // The refined copy of the band, and the list: a mark, a position and a packed position.
     const std::uint64_t refine = sampling.adaptive ? (3 + 1 + 8 + 4) * band : 0;
-    // Robust keeps its spheres in double too, for its primary rays (host/cpu/primary_hit.h).
+    // Robust keeps many spheres in double too, for its primary rays (host/scene/prepare.h).
+    const std::uint64_t exact =
+        scene.spheres.size() >= primaryInDoubleFrom ? sizeof(gpu::GpuSphereF64) : 0;
     const std::uint64_t sceneBytes =
-        scene.spheres.size() * (sizeof(Sphere) + sizeof(gpu::GpuSphere) + sizeof(gpu::GpuSphereF64)) +
+        scene.spheres.size() * (sizeof(Sphere) + sizeof(gpu::GpuSphere) + exact) +
         scene.materials.size() * (sizeof(Material) + sizeof(gpu::GpuMaterial)) +
         scene.lights.size() * (sizeof(Light) + sizeof(gpu::GpuLight));
     // A plan prepares at most two variants (auto: its float pass and double).

@@ -47,6 +47,9 @@ enum class SampleKernel { single, summed, loop };
 struct KernelBuild {
     SampleKernel sampling = SampleKernel::summed;
     bool tree = true;
+    // Robust's, for buffers with exactSpheres: primary hits found again in double
+    // (RT_PRIMARY_IN_DOUBLE, shaders/primary_hit.glsl), which needs shaderFloat64.
+    bool primaryInDouble = false;
     friend auto operator<=>(const KernelBuild&, const KernelBuild&) = default;
 };
 
@@ -100,9 +103,11 @@ decltype(auto) visitVariant(Variant v, F&& f) {
 template <class Row>
 inline constexpr bool needsFloat64 = std::is_same_v<typename Row::Real, double>;
 
-// Whether a row's kernel needs the device's shaderFloat64: double's, and robust's, whose primary
-// rays meet the spheres in double (shaders/primary_hit.glsl).
+// Whether a row's kernel for these buffers needs the device's shaderFloat64: double's, and
+// robust's where it finds primary hits again in double (exactSpheres: shaders/primary_hit.glsl).
 template <class Row>
-inline constexpr bool kernelNeedsFloat64 = needsFloat64<Row> || Row::variant == Variant::robust;
+bool kernelNeedsFloat64(const SceneBuffersOf<typename Row::Real>& buffers) {
+    return needsFloat64<Row> || !buffers.exactSpheres.empty();
+}
 
 }  // namespace rt

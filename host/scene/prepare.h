@@ -5,6 +5,7 @@
 #include "layout.h"
 #include "scene/scene.h"
 
+#include <cstddef>
 #include <type_traits>
 #include <vector>
 
@@ -50,10 +51,16 @@ struct SceneBuffersOf {
     float lightMargin = 0;
     std::vector<gpu::GpuCellEntry> cells;
     float sceneExtent = 0;  // the diagonal of the scene's bounds and of the start rectangle
-    // Robust only: the spheres again in double, in the order of `spheres`, for primary rays' hits
-    // (shaders/primary_hit.glsl); the boxes and cells above, grown by float's rounding, hold them.
+    // Robust, from primaryInDoubleFrom spheres on: the spheres again in double, in the order of
+    // `spheres`, where primary rays' hits are found again (host/cpu/primary_hit.h).
     std::vector<gpu::GpuSphereF64> exactSpheres;
 };
+
+// Robust finds its primary hits again in double from this many spheres on, with or without a
+// tree (the bytes must not depend on --accel). A scene of fewer has few doubts its primary rays'
+// rounding raises, and a trace the work in double would cost a third more (the default scene's
+// 3 spheres: docs/performance.md, section 9).
+inline constexpr std::size_t primaryInDoubleFrom = 8;
 
 using SceneBuffers = SceneBuffersOf<float>;
 using SceneBuffers64 = SceneBuffersOf<double>;

@@ -41,7 +41,9 @@ public:
     template <class Row>
     const TracePipeline& pipelineFor(KernelConstants constants, SampleKernel sampling,
                                      RenderReport& report) {
-        const KernelBuild build{.sampling = sampling, .tree = constants.nodes != 0};
+        const KernelBuild build{.sampling = sampling,
+                                .tree = constants.nodes != 0,
+                                .primaryInDouble = constants.primaryInDouble};
         return pipelineFor({Row::variant, build}, Row::kernel(build), constants, report);
     }
 

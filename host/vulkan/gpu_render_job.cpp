@@ -61,7 +61,8 @@ private:
     // refine pass over the pixels whose neighbours differ; after each, the pixels it left.
     template <class Row>
     void renderPasses(Row) {
-        if (kernelNeedsFloat64<Row> && !device_.quirks.float64) {
+        if (kernelNeedsFloat64<Row>(job_.prepared.buffers<Row::variant>()) &&
+            !device_.quirks.float64) {
             if (needsFloat64<Row>)
                 throw InputError("--method double needs shaderFloat64, which " +
                                  context_.info.name +
@@ -137,7 +138,8 @@ private:
                 .cellRows = cells ? buffers.cellRows : 0u,
                 .lightCells = cells ? buffers.lightCells : 0u,
                 .lightTable = cells ? buffers.lightTable : 0u,
-                .lightMargin = cells ? buffers.lightMargin : 0.0f};
+                .lightMargin = cells ? buffers.lightMargin : 0.0f,
+                .primaryInDouble = !buffers.exactSpheres.empty()};
     }
 
     // Refuses what this device cannot run whole.

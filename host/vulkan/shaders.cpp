@@ -1,5 +1,6 @@
 // The SPIR-V of host/render/variant.h's rows, compiled from shaders/trace.comp by
-// glslangValidator at build time (rt_add_kernel in CMakeLists.txt), six a row: one sample of a
+// glslangValidator at build time (rt_add_kernel in CMakeLists.txt), six a row (robust twelve: the
+// same again finding primary hits in double, for its buffers with exactSpheres): one sample of a
 // tile written straight to its pixels (RT_ONE_SAMPLE), one sample an invocation added to a sum,
 // or all of an item's samples (RT_SAMPLE_LOOP); each with the tree's walks, or without them
 // (RT_WITHOUT_TREE) for a scene that has no tree.
@@ -13,6 +14,12 @@
 #include "traceDoubleSingleNoTreeSpv.spv.h"
 #include "traceDoubleSingleSpv.spv.h"
 #include "traceDoubleSpv.spv.h"
+#include "traceRobustExactLoopNoTreeSpv.spv.h"
+#include "traceRobustExactLoopSpv.spv.h"
+#include "traceRobustExactNoTreeSpv.spv.h"
+#include "traceRobustExactSingleNoTreeSpv.spv.h"
+#include "traceRobustExactSingleSpv.spv.h"
+#include "traceRobustExactSpv.spv.h"
 #include "traceRobustLoopNoTreeSpv.spv.h"
 #include "traceRobustLoopSpv.spv.h"
 #include "traceRobustNoTreeSpv.spv.h"
@@ -54,6 +61,10 @@ Spirv VariantRow<Variant::seed>::kernel(KernelBuild build) {
                         traceSeedNoTreeSpv, traceSeedLoopNoTreeSpv});
 }
 Spirv VariantRow<Variant::robust>::kernel(KernelBuild build) {
+    if (build.primaryInDouble)
+        return pick(build, {traceRobustExactSingleSpv, traceRobustExactSpv, traceRobustExactLoopSpv,
+                            traceRobustExactSingleNoTreeSpv, traceRobustExactNoTreeSpv,
+                            traceRobustExactLoopNoTreeSpv});
     return pick(build, {traceRobustSingleSpv, traceRobustSpv, traceRobustLoopSpv,
                         traceRobustSingleNoTreeSpv, traceRobustNoTreeSpv, traceRobustLoopNoTreeSpv});
 }

@@ -18,6 +18,8 @@ struct KernelConstants {
     std::uint32_t cellColumns = 0, cellRows = 0;  // primary rays' cells, 0 for none
     std::uint32_t lightCells = 0, lightTable = 0;  // shadow rays' cells, 0 for none
     float lightMargin = 0;
+    // Not a constant: the build robust takes where its buffers hold exactSpheres (GpuDevice).
+    bool primaryInDouble = false;
     friend auto operator<=>(const KernelConstants&, const KernelConstants&) = default;
 };
 
