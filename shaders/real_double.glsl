@@ -1,13 +1,6 @@
 // The precision names (real.glsl) for double; no include guard: a robust kernel switches to them
 // and back (primary_hit.glsl). Doubles are core GLSL 4.50; they need the device's shaderFloat64.
-#undef REAL
-#undef VEC3
-#undef REAL_ROUNDOFF
-#undef REAL_MAX
-#undef SPHERE_T
-#undef MATERIAL_T
-#undef LIGHT_T
-#undef SAMPLE_SUM_T
+#include "real_undef.glsl"
 #define REAL double
 #define VEC3 dvec3
 #define REAL_ROUNDOFF 1.1102230246251565e-16lf  // 2^-53: half the gap between 1 and the next double

@@ -1,13 +1,6 @@
 // The precision names (real.glsl) for float; no include guard: a robust kernel switches back to
 // them after its primary rays' functions in double (primary_hit.glsl).
-#undef REAL
-#undef VEC3
-#undef REAL_ROUNDOFF
-#undef REAL_MAX
-#undef SPHERE_T
-#undef MATERIAL_T
-#undef LIGHT_T
-#undef SAMPLE_SUM_T
+#include "real_undef.glsl"
 #define REAL float
 #define VEC3 vec3
 #define REAL_ROUNDOFF 5.9604644775390625e-8  // 2^-24: half the gap between 1 and the next float

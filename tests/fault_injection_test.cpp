@@ -308,26 +308,22 @@ TEST(FaultInjectionFeatures, WithoutFloat64RobustAndAutoRenderOnTheCpuTwin) {
                         test::readText(folder.path() / "cpu.tga"))
                 << what << ": other bytes than the CPU's";
         }
-    const test::ProcessResult few = test::runRaytrace(
-        {folder.scene().string(), (folder.path() / "few.tga").string(), "--method", "auto",
-         "--validate", "--stats"},
-        environment);
-    EXPECT_EQ(few.exitCode, 0) << few.err;
-    EXPECT_EQ(few.err, "");
-    EXPECT_EQ(few.out.find(note), std::string::npos) << few.out;
-    const test::ProcessResult refused = test::runRaytrace(
-        {folder.scene().string(), (folder.path() / "double.tga").string(), "--method", "double"},
-        environment);
+    // The small scene: auto and seed on the device, no word of shaderFloat64; double refused.
+    const auto small = [&](const std::string& method) {
+        return test::runRaytrace({folder.scene().string(), (folder.path() / "small.tga").string(),
+                                  "--method", method, "--validate", "--stats"},
+                                 environment);
+    };
+    for (const std::string& method : {std::string("auto"), std::string("seed")}) {
+        const test::ProcessResult onDevice = small(method);
+        EXPECT_EQ(onDevice.exitCode, 0) << method << ": " << onDevice.err;
+        EXPECT_EQ(onDevice.err, "") << method;
+        EXPECT_EQ(onDevice.out.find("shaderFloat64"), std::string::npos) << method << ": " << onDevice.out;
+    }
+    const test::ProcessResult refused = small("double");
     EXPECT_EQ(refused.exitCode, 2);  // bad input: host/base/exit_code.h
     EXPECT_NE(refused.err.find("--method double needs shaderFloat64"), std::string::npos)
         << refused.err;
-    const test::ProcessResult seed = test::runRaytrace(
-        {folder.scene().string(), (folder.path() / "seed.tga").string(), "--method", "seed",
-         "--validate", "--stats"},
-        environment);
-    EXPECT_EQ(seed.exitCode, 0) << seed.err;
-    EXPECT_EQ(seed.err, "");
-    EXPECT_EQ(seed.out.find("shaderFloat64"), std::string::npos) << seed.out;
 }
 
 #if RT_HAS_PREVIEW
