@@ -2,8 +2,9 @@
 // along +z), so on the sphere float found (certainly the nearest, or the pixel is in doubt) its
 // hit in double is known to double's roundoff, where float's root error, which a glancing hit
 // magnifies by r / halfChord, would set the bounds of every later bounce. The spheres come in
-// double from exactSphereAt. Built into robust's kernels (RT_PRIMARY_IN_DOUBLE), which then
-// need shaderFloat64. The CPU twin is host/cpu/primary_hit.cpp.
+// double from exactSphereAt. Built into robust's RobustExact builds (RT_PRIMARY_IN_DOUBLE),
+// which need shaderFloat64, for scenes of 8 spheres or more (host/scene/prepare.h's
+// primaryInDoubleFrom). The CPU twin is host/cpu/primary_hit.cpp.
 #ifndef RT_PRIMARY_HIT_GLSL
 #define RT_PRIMARY_HIT_GLSL
 
