@@ -8,7 +8,8 @@
 #ifndef RT_PRIMARY_HIT_GLSL
 #define RT_PRIMARY_HIT_GLSL
 
-// roots.glsl again, in double: RayR64 and RootsR64, and its functions over them.
+// roots.glsl again, in double: RayR64 and RootsR64, and its functions over them (sphereRoots,
+// surfaceAt).
 #include "real_double.glsl"
 #define RayR RayR64
 #define RootsR RootsR64
@@ -16,8 +17,6 @@
 #undef RootsR
 #undef RayR
 #include "real_float.glsl"
-
-#define EXACT_ROUNDOFF 1.1102230246251565e-16lf  // double's, as real_double.glsl's REAL_ROUNDOFF
 
 // The hit of the primary ray at `position` on float's nearest sphere, in double: its point and
 // normal rounded once to float, with their error bounds (double's own, and that one rounding:
@@ -30,14 +29,11 @@ bool exactPrimarySurface(vec2 position, HitR hit, out vec3 point, out vec3 n,
     const GpuSphereF64 s = exactSphereAt(uint(hit.sphere));
     RootsR64 roots;
     if (!sphereRoots(ray, s, roots) || !roots.hit) return false;
-    const double t = hit.inside ? roots.tFar : roots.tNear;
-    const double tError = hit.inside ? roots.tError : roots.tErrorNear;
-    precise dvec3 exactPoint = ray.origin + t * ray.dir;
-    precise dvec3 exactNormal = normalizeR(exactPoint - s.center);
-    precise double exactPointError = tError + EXACT_ROUNDOFF * sizeR(exactPoint);
-    precise double exactNError =
-        (exactPointError + EXACT_ROUNDOFF * (sizeR(exactPoint) + sizeR(s.center))) / s.radius +
-        2.0lf * EXACT_ROUNDOFF;
+    dvec3 exactPoint, exactNormal;
+    double exactPointError, exactNError;
+    surfaceAt(ray, hit.inside ? roots.tFar : roots.tNear,
+              hit.inside ? roots.tError : roots.tErrorNear, s, exactPoint, exactNormal,
+              exactPointError, exactNError);
     point = vec3(exactPoint);
     n = vec3(exactNormal);
     precise float roundedPointError = float(exactPointError) + u * sizeR(point);

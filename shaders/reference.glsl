@@ -270,12 +270,7 @@ VEC3 traceReference(vec2 position, out uint flags) {
         if (hit.sphere < 0 || (uncertain && untilUncertain)) break;
 
         const SPHERE_T s = sphereAt(uint(hit.sphere));
-        if (!surfaceKnown) {
-            point = ray.origin + hit.t * ray.dir;
-            n = normalizeR(point - s.center);
-            pointError = hit.tError + u * sizeR(point);
-            nError = (pointError + u * (sizeR(point) + sizeR(s.center))) / s.radius + REAL(2) * u;
-        }
+        if (!surfaceKnown) surfaceAt(ray, hit.t, hit.tError, s, point, n, pointError, nError);
         const MATERIAL_T m = materialAt(s.materialId);
         colour += directLight(point, pointError, n, nError, hit.sphere, m, coef, colourError,
                               uncertain);

@@ -1,7 +1,8 @@
-// The reference semantics' rays and where they meet a sphere (reference.glsl), in the
-// precision real.glsl's names give. No include guard: reference.glsl includes it in the
-// kernel's own precision, and robust's kernels again in double, as RayR64 and RootsR64, for their
-// primary rays (primary_hit.glsl; GLSL tells the functions apart by their parameters' types).
+// The reference semantics' rays, where they meet a sphere, and its surface there
+// (reference.glsl), in the precision real.glsl's names give. No include guard: reference.glsl
+// includes it in the kernel's own precision, and robust's kernels again in double, as RayR64 and
+// RootsR64, for their primary rays (primary_hit.glsl; GLSL tells the functions apart by their
+// parameters' types).
 // The CPU twin is host/cpu/reference.cpp.
 
 struct RayR {
@@ -91,4 +92,20 @@ bool sphereRoots(RayR ray, SPHERE_T s, out RootsR roots) {
     roots.tErrorNear =
         (fError + nearReach * ray.dirError + REAL(2) * u * (fSize + nearReach)) * slope;
     return true;
+}
+
+// Where the ray meets sphere s at t (the root's bound tError): the point and the outward normal,
+// with their bounds: the point is off by the root's error along the ray and its own rounding, the
+// normal by that over the radius.
+void surfaceAt(RayR ray, REAL t, REAL tError, SPHERE_T s, out VEC3 point, out VEC3 n,
+               out REAL pointError, out REAL nError) {
+    const REAL u = REAL_ROUNDOFF;
+    precise VEC3 p = ray.origin + t * ray.dir;
+    precise VEC3 normal = normalizeR(p - s.center);
+    precise REAL pError = tError + u * sizeR(p);
+    precise REAL normalError = (pError + u * (sizeR(p) + sizeR(s.center))) / s.radius + REAL(2) * u;
+    point = p;
+    n = normal;
+    pointError = pError;
+    nError = normalError;
 }

@@ -68,6 +68,16 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
 }
 
 template <class Real>
+void Reference<Real>::surfaceAt(const RayR& ray, Real t, Real tError, const Sphere& s, Vec3& point,
+                                Vec3& n, Real& pointError, Real& nError) {
+    const Real u = roundoff;
+    point = ray.origin + t * ray.dir;
+    n = normalizeR(point - s.center);
+    pointError = tError + u * sizeR(point);
+    nError = (pointError + u * (sizeR(point) + sizeR(s.center))) / s.radius + Real(2) * u;
+}
+
+template <class Real>
 void Reference<Real>::considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
                                   int leaving, bool leavingInside, HitR& hit,
                                   std::uint32_t& hitOrder, Real& nearestOther, bool& doubt) {
@@ -276,12 +286,7 @@ auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position,
         if (hit.sphere < 0 || (uncertain && untilUncertain)) break;
 
         const Sphere& s = scene.spheres[std::size_t(hit.sphere)];
-        if (!surfaceKnown) {
-            point = ray.origin + hit.t * ray.dir;
-            n = normalizeR(point - s.center);
-            pointError = hit.tError + u * sizeR(point);
-            nError = (pointError + u * (sizeR(point) + sizeR(s.center))) / s.radius + Real(2) * u;
-        }
+        if (!surfaceKnown) surfaceAt(ray, hit.t, hit.tError, s, point, n, pointError, nError);
         const Material& m = scene.materials[s.materialId];
         colour += directLight(scene, point, pointError, n, nError, hit.sphere, m, coef,
                               colourError, uncertain);

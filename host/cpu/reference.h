@@ -62,6 +62,8 @@ struct Reference {
     // sceneExtent: the scene's (scene.sceneExtent); the shader reads it from its push constants.
     static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots,
                             Real sceneExtent = realMax);
+    static void surfaceAt(const RayR& ray, Real t, Real tError, const Sphere& s, Vec3& point,
+                          Vec3& n, Real& pointError, Real& nError);
     static void considerHit(const Buffers& scene, const RayR& ray, int i, const Sphere& s,
                             int leaving, bool leavingInside, HitR& hit, std::uint32_t& hitOrder,
                             Real& nearestOther, bool& doubt);
