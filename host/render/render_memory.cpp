@@ -60,7 +60,7 @@ std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sa
     const std::uint64_t refine = sampling.adaptive ? (3 + 1 + 8 + 4) * band : 0;
     // Robust keeps many spheres in double too, for its primary rays (host/scene/prepare.h).
     const std::uint64_t exact =
-        scene.spheres.size() >= primaryInDoubleFrom ? sizeof(gpu::GpuSphereF64) : 0;
+        keepsExactSpheres(scene.spheres.size()) ? sizeof(gpu::GpuSphereF64) : 0;
     const std::uint64_t sceneBytes =
         scene.spheres.size() * (sizeof(Sphere) + sizeof(gpu::GpuSphere) + exact) +
         scene.materials.size() * (sizeof(Material) + sizeof(gpu::GpuMaterial)) +

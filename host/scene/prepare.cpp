@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <span>
 
 namespace rt {
 
@@ -95,17 +94,17 @@ SceneBuffersOf<Real> prepareReference(const Scene& scene, Accel accel) {
                                   .intensity = Vec(l.intensity)});
     accelerate(buffers, std::is_same_v<Real, float> ? Variant::robust : Variant::float64, accel);
     // Robust finds its primary hits again in double in a scene of many spheres (prepare.h).
-    if constexpr (std::is_same_v<Real, float>)
-        for (const auto& s : scene.spheres.size() < primaryInDoubleFrom
-                                 ? std::span<const gpu::GpuSphere>{}
-                                 : std::span(buffers.spheres)) {
-            const Sphere& exact = scene.spheres[s.order];
-            buffers.exactSpheres.push_back(
-                {.center = rebase<glm::dvec3>(exact.center, buffers.startPlane),
-                 .radius = exact.radius,
-                 .materialId = s.materialId,
-                 .order = s.order});
-        }
+    if constexpr (std::is_same_v<Real, float>) {
+        if (keepsExactSpheres(scene.spheres.size()))
+            for (const auto& s : buffers.spheres) {
+                const Sphere& exact = scene.spheres[s.order];
+                buffers.exactSpheres.push_back(
+                    {.center = rebase<glm::dvec3>(exact.center, buffers.startPlane),
+                     .radius = exact.radius,
+                     .materialId = s.materialId,
+                     .order = s.order});
+            }
+    }
     return buffers;
 }
 

@@ -61,6 +61,9 @@ struct SceneBuffersOf {
 // rounding raises, and a trace the work in double would cost a third more (the default scene's
 // 3 spheres: docs/performance.md, section 9).
 inline constexpr std::size_t primaryInDoubleFrom = 8;
+inline bool keepsExactSpheres(std::size_t sphereCount) {
+    return sphereCount >= primaryInDoubleFrom;
+}
 
 using SceneBuffers = SceneBuffersOf<float>;
 using SceneBuffers64 = SceneBuffersOf<double>;
