@@ -59,10 +59,13 @@ private:
     unsigned threads_;
 };
 
+unsigned threadsOrEveryCore(unsigned threads) {
+    return threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+}
+
 class CpuBackend final : public Backend {
 public:
-    explicit CpuBackend(unsigned threads)
-        : threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())) {}
+    explicit CpuBackend(unsigned threads) : threads_(threadsOrEveryCore(threads)) {}
 
     std::string name() const override { return "cpu"; }
     std::string deviceName() const override {
@@ -81,6 +84,10 @@ private:
 
 std::unique_ptr<Backend> makeCpuBackend(unsigned threads) {
     return std::make_unique<CpuBackend>(threads);
+}
+
+void renderRowsOnCpu(RenderJob& job, unsigned threads) {
+    CpuRenderJob(job, threadsOrEveryCore(threads)).run();
 }
 
 }  // namespace rt

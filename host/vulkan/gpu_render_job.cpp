@@ -2,6 +2,7 @@
 
 #include "base/errors.h"
 #include "base/timer.h"
+#include "cpu/cpu_backend.h"
 #include "cpu/parallel_for.h"
 #include "layout.h"
 #include "render/method_report.h"
@@ -80,17 +81,13 @@ private:
         finish(left, adaptiveLevels());
     }
 
-    // Every pixel of the band on the CPU twin, as the whole plan traces it (the same bytes): for
-    // a device that cannot run the plan's kernel.
+    // The whole band on the CPU twin, as the CPU backend renders it (the same bytes): for a
+    // device that cannot run the plan's kernel. The note counts its pixels and refined ones.
     void renderOnCpu(const std::string& why) {
-        std::vector<std::uint32_t> all;
-        for (int y = 0; y < job_.image.height; ++y)
-            for (int x = 0; x < job_.image.width; ++x)
-                all.push_back(gpu::packPosition(unsigned(x), unsigned(y + job_.rows.first)));
-        withPlanRun(job_.prepared, sampling_.threshold, [&](const auto& planRun) {
-            finishOnCpu(all, firstPass(sampling_), planRun, why);
-            if (sampling_.adaptive) finishOnCpu(refineList(), adaptiveLevels(), planRun, why);
-        });
+        const std::uint64_t refined = report_.refinedPixels;
+        renderRowsOnCpu(job_, 0);
+        const std::uint64_t pixels = std::uint64_t(job_.image.width) * std::uint64_t(job_.image.height);
+        report_.pixelsOnCpu[why] += pixels + report_.refinedPixels - refined;
     }
 
     // The pixels a pass left: those the plan traces again, then those the device could not
