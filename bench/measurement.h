@@ -22,6 +22,7 @@ struct RenderRecord {
     std::uint64_t primaryRays = 0, refinedPixels = 0;
     std::uint64_t retracedPixels = 0;  // pixels float was unsure of, traced again in double (auto)
     std::uint64_t sphereTests = 0;  // ray-sphere tests, where the peer counts them (tutorial)
+    std::uint64_t raysTraced = 0;   // primary, reflected and shadow rays, where counted (cpu)
 };
 
 struct Measurement {
@@ -36,6 +37,7 @@ struct Measurement {
     std::uint64_t primaryRays = 0, refinedPixels = 0;
     std::uint64_t retracedPixels = 0;  // auto: pixels traced again in double
     std::uint64_t sphereTests = 0;  // where the peer counts them (tutorial)
+    std::uint64_t raysTraced = 0;   // every ray, where the peer counts them (cpu)
     double loadAverage = 0;  // the host's 1-minute load when the case began: is it shared?
     std::optional<ImageError> numerical;  // against the reference method, same samples
     std::optional<ImageError> sampling;   // against the converged image

@@ -26,7 +26,7 @@ struct TargetSpec {
     Size size{640, 480};
     bool stress = false;          // every file in the --scenes folder's stress/, errors against double
     int costGrid = 4;
-    Size fileSize{0, 0};          // scenes from files cropped to this size; 0: their own
+    Size fileSize{0, 0};          // scenes from files cropped to their middle this size; 0: their own
 };
 
 // What a plan measures; the plans differ only in these numbers.
@@ -214,11 +214,15 @@ private:
     const std::vector<std::string>& peers_;
 };
 
+// The middle of the scene's image, `size` large: where the spheres are (the default scene's
+// three edges meet there), so that a tiny plan's rays bounce, cast shadows and refine too.
 Scene cropped(Scene scene, Size size) {
-    if (size.width > 0) {
-        scene.width = size.width;
-        scene.height = size.height;
-    }
+    if (size.width <= 0) return scene;
+    const double dx = (scene.width - size.width) / 2, dy = (scene.height - size.height) / 2;
+    for (Sphere& sphere : scene.spheres) sphere.center -= glm::dvec3(dx, dy, 0);
+    for (Light& light : scene.lights) light.position -= glm::dvec3(dx, dy, 0);
+    scene.width = size.width;
+    scene.height = size.height;
     return scene;
 }
 

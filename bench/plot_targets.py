@@ -115,27 +115,40 @@ def target_tutorial_and_scaling(rows):
 
 
 def target_samples_cost(rows):
-    """16 spp against 16 times one sample; adaptive against its rays times one sample (its
-    rays per pixel over the 1-spp case's: auto's retraced pixels count as rays in both).
-    The rays adaptive sampling adds lie on edges, where a ray costs more than the image's
-    average one, on the cpu twin too, which traces the very same rays with next to no sampling
-    machinery: so the figure also gives the gpu's adaptive cost over the cpu twin's (each against
-    its own 1-spp time), what the gpu's machinery and lanes add beyond what those rays cost. The
-    verdict stays the issue's measure."""
+    """16 spp against 16 times one sample; adaptive against its rays times one sample.
+    Its rays are every ray it traces, primary, reflected and shadow (the cpu twin's
+    rays_traced, raytrace-bench's rays_traced column; the gpu traces the very same rays, so the
+    twin's count serves both), over the 1-spp case's: the samples adaptive sampling adds lie on
+    edges, where a sample's rays bounce and cast shadows more than the image's average sample,
+    so a count of samples alone would weigh each at the average's cost. The figure also gives
+    each adaptive case a sample (its samples over the 1-spp case's, the measure before the twin
+    counted its rays), and the gpu's adaptive cost over the cpu twin's, what the gpu's
+    machinery and lanes add beyond what those rays cost. Where a results file has no ray count
+    (an older raytrace-bench), adaptive is weighed by its samples and the figure says so."""
     found = one_sample(rows, BENCHMARK_GROUPS)
-    parts, gpu, costs, beyond = [], [], {}, []
+    rays_of = {(r["scene"], r["method"], r["spp"]): r["rays_traced"]
+               for r in rows if backend(r["peer"]) == "cpu" and r.get("rays_traced")
+               and (r["group"] == "samples" or (r["spp"] == "1" and r["accel"] in ("auto", "own")))}
+    parts, gpu, costs, beyond, by_samples = [], [], {}, [], False
     for r in (r for r in rows if r["group"] == "samples"):
         one = found.get((r["scene"], r["peer"], r["method"]))
         if not one:
             continue
         if r["spp"] == "adaptive":
-            cost = r["median_ms"] / (r["rays_per_pixel"] / one["rays_per_pixel"] * one["median_ms"])
-            limit, what = 1.5, "adaptive"
+            per_sample = r["median_ms"] / (r["rays_per_pixel"] / one["rays_per_pixel"] * one["median_ms"])
+            traced, traced_one = rays_of.get((r["scene"], r["method"], "adaptive")), rays_of.get((r["scene"], r["method"], "1"))
+            if traced and traced_one:
+                cost = r["median_ms"] / (traced / traced_one * one["median_ms"])
+                what = f"adaptive {cost:.2f} ({per_sample:.2f} a sample)"
+            else:
+                cost, by_samples = per_sample, True
+                what = f"adaptive {cost:.2f} (by samples)"
+            limit = 1.5
             costs[(r["scene"], backend(r["peer"]), r["method"])] = cost
         else:
             cost = r["median_ms"] / (float(r["spp"]) * one["median_ms"])
-            limit, what = 1, f"{r['spp']} spp"
-        parts.append(f"{r['peer']} {r['method']} {what} {cost:.2f}")
+            limit, what = 1, f"{r['spp']} spp {cost:.2f}"
+        parts.append(f"{r['peer']} {r['method']} {what}")
         if backend(r["peer"]) == "gpu":
             gpu.append(cost <= limit)
     for (scene, peer, method), cost in costs.items():
@@ -144,7 +157,10 @@ def target_samples_cost(rows):
             beyond.append(f"{method} {cost / twin:.2f}")
     if not parts:
         return "not measured", "not measured"
-    figure = "time ÷ (samples × 1 spp), ≤ 1 for N spp, ≤ 1.5 adaptive: " + ", ".join(parts)
+    figure = ("time ÷ (samples × 1 spp) ≤ 1 for N spp; adaptive: time ÷ (its rays × 1 spp) ≤ 1.5, "
+              "its rays primary, reflected and shadow over the 1-spp case's: " + ", ".join(parts))
+    if by_samples:
+        figure += " (no ray count in this file: adaptive weighed by its samples)"
     if beyond:
         figure += "; gpu adaptive ÷ cpu twin's (the same rays): " + ", ".join(beyond)
     return figure, "met" if gpu and all(gpu) else ("not met" if gpu else "not measured")

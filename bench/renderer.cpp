@@ -17,7 +17,8 @@ public:
                 .pipelineMs = report.pipelineMs,
                 .primaryRays = report.primaryRays,
                 .refinedPixels = report.refinedPixels,
-                .retracedPixels = report.tally.traced64};
+                .retracedPixels = report.tally.traced64,
+                .raysTraced = report.raysTraced};
     }
     std::string deviceName() const override { return backend_->deviceName(); }
     std::string driverName() const override { return backend_->driverName(); }

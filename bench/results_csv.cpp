@@ -93,6 +93,7 @@ const std::vector<Column>& columns() {
              return r.ownArithmetic() ? std::string() : integer(r.m.retracedPixels);
          }},
         {"sphere_tests", [](const Row& r) { return r.m.sphereTests ? integer(r.m.sphereTests) : std::string(); }},
+        {"rays_traced", [](const Row& r) { return r.m.raysTraced ? integer(r.m.raysTraced) : std::string(); }},
         {"fma_per_s", [](const Row& r) { return number(r.run.fmaPerSecond); }},
         {"reference_spp", [](const Row& r) {
              return r.m.sampling ? integer(std::uint64_t(r.plan.referenceGrid * r.plan.referenceGrid))

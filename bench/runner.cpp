@@ -164,6 +164,7 @@ Measurement Runner::run(const BenchCase& c) {
         .refinedPixels = last.refinedPixels,
         .retracedPixels = last.retracedPixels,
         .sphereTests = last.sphereTests,
+        .raysTraced = last.raysTraced,
         .loadAverage = load,
     };
     if (!c.errors) return m;

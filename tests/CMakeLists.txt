@@ -31,6 +31,7 @@ add_executable(raytrace_tests
   prepare_test.cpp
   primary_cells_test.cpp
   primary_hit_test.cpp
+  ray_count_test.cpp
   preview_state_test.cpp
   preview_test.cpp
   reference_test.cpp

@@ -66,7 +66,7 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
           "spheres", "lights", "peer", "device", "driver", "threads", "method", "accel", "reference_method",
           "spp", "threshold", "runs", "median_ms", "min_ms", "max_ms", "wall_median_ms", "build_ms", "setup_ms",
           "pipeline_ms", "first_dispatch_ms", "primary_rays", "rays_per_pixel", "refined_pixels",
-          "retraced_pixels", "sphere_tests", "fma_per_s",
+          "retraced_pixels", "sphere_tests", "rays_traced", "fma_per_s",
           "reference_spp", "num_bad_fraction", "num_max_step", "num_psnr_db", "bad_fraction",
           "max_step", "psnr_db"})
         EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
@@ -85,6 +85,14 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
                       number(row, "width") * number(row, "height") * number(row, "spheres"));
         } else {
             EXPECT_EQ(row.at("sphere_tests"), "") << row.at("peer") << " does not count them";
+        }
+        // The cpu twin counts every ray it traces (host/cpu/ray_count.h): a sample's primary ray
+        // and, on the scenes with spheres in view, shadow and reflected rays beside; no other
+        // peer counts them.
+        if (row.at("peer") == "cpu") {
+            EXPECT_GT(number(row, "rays_traced"), number(row, "primary_rays")) << row.at("scene");
+        } else {
+            EXPECT_EQ(row.at("rays_traced"), "") << row.at("peer") << " does not count them";
         }
         // Embree builds its BVH within each render and says how long apart from the trace.
         if (row.at("peer").starts_with("embree")) {

@@ -138,6 +138,7 @@ TEST(Cli, OneSampleIsByteIdenticalToNoSamplingOptionAndTheStatsCountTheRays) {
     EXPECT_GE(std::uint64_t(stats["primary_rays"]), 640u * 480u);
     EXPECT_LT(std::uint64_t(stats["primary_rays"]), 640u * 480u * 2);
     EXPECT_EQ(stats["refined_pixels"], 0);
+    EXPECT_TRUE(stats["rays_traced"].is_null()) << "the kernel counts primary rays alone";
     EXPECT_GT(double(stats["ms"]["trace"]), 0.0);
 }
 
@@ -153,6 +154,9 @@ TEST(Cli, AdaptiveSamplingTakesAThresholdAndSaysWhatItRefined) {
     const auto stats = nlohmann::json::parse(test::readText(json));
     EXPECT_GT(std::uint64_t(stats["refined_pixels"]), 0u);
     EXPECT_GT(std::uint64_t(stats["primary_rays"]), 640u * 480u);
+    // The CPU backend counts every ray: the spheres' shadow and reflected rays besides.
+    EXPECT_NE(result.out.find(" in all (primary, reflected, shadow)"), std::string::npos) << result.out;
+    EXPECT_GT(std::uint64_t(stats["rays_traced"]), std::uint64_t(stats["primary_rays"]));
 }
 
 struct Refusal {

@@ -193,46 +193,74 @@ TEST(PlotTargets, JudgesEachTargetPerDriverFromTheData) {
         EXPECT_EQ(row[3], "**not met**") << target << ": " << row[2];
         EXPECT_EQ(row[5], "**met**") << target << ": " << row[4];
     }
-    // auto against seed: the cpu's huge floor (auto traces every pixel in double) fails it on both.
+    // auto against seed, its worst case worked out here from the fixture: beyond 1.3 on both
+    // (a gpu 1000 times faster keeps each ratio of its own times).
+    std::map<std::pair<std::string, std::string>, std::map<std::string, double>> oneSample;  // (scene, peer)
+    for (const CsvRow& r : readRows(test::readText(targets)))
+        if (r.at("spp") == "1" && r.at("group") != "one-thread" && (r.at("peer") == "gpu" || r.at("peer") == "cpu") &&
+            r.at("accel") == "auto")
+            oneSample[{r.at("scene"), r.at("peer")}][r.at("method")] = std::stod(r.at("median_ms"));
+    double worst = 0;
+    std::string where;
+    for (const auto& [at, times] : oneSample) {
+        if (!times.contains("seed") || !times.contains("auto")) continue;
+        if (times.at("auto") / times.at("seed") > worst)
+            worst = times.at("auto") / times.at("seed"), where = at.first + " " + at.second;
+    }
+    ASSERT_GT(worst, 1.3) << "the fixture's auto costs more than 1.3 times its seed somewhere";
     const std::vector<std::string> time = tableRow(tables, "| 13 time |");
     ASSERT_EQ(time.size(), 6u);
     EXPECT_EQ(time[3], "**not met**");
     EXPECT_EQ(time[5], "**not met**");
-    EXPECT_NE(time[2].find("(huge-floor-1e7 cpu)"), std::string::npos) << time[2];
+    EXPECT_NE(time[2].find("worst " + twoDecimals(worst) + " (" + where + ")"), std::string::npos) << time[2];
+    // The faster copy's times keep six decimals (std::to_string): its ratio may differ in the last digit.
+    EXPECT_NE(time[4].find(" (" + where + ")"), std::string::npos) << time[4];
     EXPECT_NE(tableRow(tables, "| 12.6 |")[2].find("scripts/measure-startup"), std::string::npos);
 }
 
-// 12.4's adaptive figure set beside the cpu twin's, which traces the same rays: each method's
-// gpu cost (time over its rays times the 1-spp time) over the cpu's, worked out here from the
-// CSV; and the verdict still the issue's own measure.
-TEST(PlotTargets, SetsTheGpusAdaptiveCostBesideTheCpuTwins) {
+// 12.4's adaptive cost: its time over its rays (primary, reflected and shadow, the cpu twin's
+// rays_traced, which the gpu traces alike) times the 1-spp time, each a sample beside it, and
+// the gpu's cost set beside the cpu twin's; worked out here from the CSV. The verdict: every gpu
+// row of the group within the limits, adaptive's against its rays.
+TEST(PlotTargets, WeighsAdaptiveByItsRaysAndSetsTheGpuBesideTheCpuTwin) {
     const std::vector<std::string> row = plottedTargetRow("| 12.4 |");
     ASSERT_EQ(row.size(), 4u);
+    const std::vector<CsvRow> rows = readRows(test::readText(targets));
     std::map<std::pair<std::string, std::string>, CsvRow> one, adaptive;  // (peer, method)
-    for (const CsvRow& r : readRows(test::readText(targets))) {
+    for (const CsvRow& r : rows) {
         if (r.at("scene") != "codermind" || r.at("accel") != "auto") continue;
         if (r.at("group") == "samples" && r.at("spp") == "adaptive") adaptive[{r.at("peer"), r.at("method")}] = r;
         if (r.at("group") == "default-scene" && r.at("spp") == "1") one[{r.at("peer"), r.at("method")}] = r;
     }
-    const auto cost = [&](const std::string& peer, const std::string& method) {
+    const auto ms = [](const CsvRow& r) { return std::stod(r.at("median_ms")); };
+    const auto perSample = [&](const std::string& peer, const std::string& method) {
         const CsvRow& a = adaptive.at({peer, method});
         const CsvRow& o = one.at({peer, method});
-        return std::stod(a.at("median_ms")) / (std::stod(a.at("rays_per_pixel")) / std::stod(o.at("rays_per_pixel")) *
-                                               std::stod(o.at("median_ms")));
+        return ms(a) / (std::stod(a.at("rays_per_pixel")) / std::stod(o.at("rays_per_pixel")) * ms(o));
     };
+    const auto perRay = [&](const std::string& peer, const std::string& method) {
+        const double rays = std::stod(adaptive.at({"cpu", method}).at("rays_traced")) /
+                            std::stod(one.at({"cpu", method}).at("rays_traced"));
+        return ms(adaptive.at({peer, method})) / (rays * ms(one.at({peer, method})));
+    };
+    for (const char* peer : {"gpu", "cpu"})
+        for (const char* method : {"seed", "auto"}) {
+            const std::string figure = std::string(peer) + " " + method + " adaptive " + twoDecimals(perRay(peer, method)) +
+                                       " (" + twoDecimals(perSample(peer, method)) + " a sample)";
+            EXPECT_NE(row[2].find(figure), std::string::npos) << figure << "\n" << row[2];
+            // A sample's rays bounce and cast shadows more on the edges adaptive refines.
+            EXPECT_LT(perRay(peer, method), perSample(peer, method)) << peer << " " << method;
+        }
     const std::string beside = "gpu adaptive ÷ cpu twin's (the same rays): seed " +
-                               twoDecimals(cost("gpu", "seed") / cost("cpu", "seed")) + ", auto " +
-                               twoDecimals(cost("gpu", "auto") / cost("cpu", "auto"));
+                               twoDecimals(perRay("gpu", "seed") / perRay("cpu", "seed")) + ", auto " +
+                               twoDecimals(perRay("gpu", "auto") / perRay("cpu", "auto"));
     EXPECT_NE(row[2].find(beside), std::string::npos) << row[2];
-    // The verdict: every gpu row of the group within the limits, adaptive's against its rays.
     bool gpuWithin = true;
-    for (const CsvRow& r : readRows(test::readText(targets))) {
+    for (const CsvRow& r : rows) {
         if (r.at("group") != "samples" || r.at("peer") != "gpu") continue;
-        const CsvRow& o = one.at({"gpu", r.at("method")});
-        const double perSample = r.at("spp") == "adaptive" ? std::stod(r.at("rays_per_pixel")) / std::stod(o.at("rays_per_pixel"))
-                                                           : std::stod(r.at("spp"));
-        gpuWithin &= std::stod(r.at("median_ms")) / (perSample * std::stod(o.at("median_ms"))) <=
-                     (r.at("spp") == "adaptive" ? 1.5 : 1.0);
+        gpuWithin &= r.at("spp") == "adaptive"
+                         ? perRay("gpu", r.at("method")) <= 1.5
+                         : ms(r) / (std::stod(r.at("spp")) * ms(one.at({"gpu", r.at("method")}))) <= 1.0;
     }
     EXPECT_EQ(row[3], gpuWithin ? "**met**" : "**not met**") << row[2];
 }
@@ -286,7 +314,6 @@ TEST(PlotTargets, TablesAutoAgainstSeedAndRobustOnEveryScene) {
         // Errors against double are measured on the stress scenes only.
         EXPECT_EQ(row[9].empty(), autoRow.at("num_bad_fraction").empty()) << scene;
     }
-    EXPECT_EQ(tableRow(tables, "| huge-floor-1e7 | cpu |")[8], "100.00") << "auto doubts every pixel of it";
     // The one-thread cases are not another cpu row.
     std::size_t cpuRows = 0;
     for (std::size_t at = tables.find("| codermind | cpu |"); at != std::string::npos;

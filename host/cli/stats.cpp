@@ -33,8 +33,10 @@ void printStats(const RunStats& s, std::ostream& out) {
         << s.width << " x " << s.height << ", " << s.spheres << " spheres, " << s.lights
         << " lights\n"
         << "rays      " << s.report.primaryRays << " primary ("
-        << (pixels > 0 ? double(s.report.primaryRays) / pixels : 0) << " a pixel), "
-        << s.report.refinedPixels << " pixels refined\n"
+        << (pixels > 0 ? double(s.report.primaryRays) / pixels : 0) << " a pixel), ";
+    if (s.report.raysTraced > 0)  // the CPU backend counts them; the kernel does not
+        out << s.report.raysTraced << " in all (primary, reflected, shadow), ";
+    out << s.report.refinedPixels << " pixels refined\n"
         << "bands     " << s.bands << " of at most " << s.bandRows << " rows; peak memory "
         << s.peakRssBytes / (1024 * 1024) << " MiB (RSS)\n"
         << row("scene", s.scene) << row("setup", s.setup) << row("pipeline", s.report.pipelineMs)
@@ -50,6 +52,7 @@ void writeStatsJson(const RunStats& s, const std::filesystem::path& path) {
         {"spheres", s.spheres}, {"lights", s.lights}, {"notes", renderNotes(s.report)},
         {"spp", s.spp},         {"primary_rays", s.report.primaryRays},
         {"refined_pixels", s.report.refinedPixels},
+        {"rays_traced", s.report.raysTraced > 0 ? nlohmann::json(s.report.raysTraced) : nlohmann::json()},
         {"bands", s.bands},     {"band_rows", s.bandRows},
         {"peak_rss_bytes", s.peakRssBytes},
         {"ms",

@@ -33,26 +33,31 @@ private:
         const SampleLevels first = firstPass(job_.settings.sampling);
         const unsigned firstRow = unsigned(job_.rows.first);
         const unsigned width = unsigned(image.width);
-        job_.report.primaryRays += cpu::parallelFor(std::size_t(image.height), threads_, [&](std::size_t row) {
+        count(cpu::parallelFor(std::size_t(image.height), threads_, [&](std::size_t row) {
             return traceRun(PixelRun{.first = {0u, firstRow + unsigned(row)},
                                      .count = width,
                                      .rgb = &image.at(0, int(row)),
                                      .flags = &job_.flags[row * width]},
                             first);
-        });
+        }));
         if (!job_.settings.sampling.adaptive) return;
         const std::vector<glm::uvec2> refine = pixelsToRefine(image, job_.settings.sampling.threshold);
         job_.report.refinedPixels += refine.size();
         Image refined = image;
-        job_.report.primaryRays += cpu::parallelFor(refine.size(), threads_, [&](std::size_t item) {
+        count(cpu::parallelFor(refine.size(), threads_, [&](std::size_t item) {
             const glm::uvec2 pixel = refine[item];  // in the band's rows
             return traceRun(PixelRun{.first = pixel + glm::uvec2(0, firstRow),
                                      .count = 1,
                                      .rgb = &refined.at(int(pixel.x), int(pixel.y)),
                                      .flags = &job_.flags[std::size_t(pixel.y) * width + pixel.x]},
                             adaptiveLevels());
-        });
+        }));
         image = std::move(refined);
+    }
+
+    void count(const cpu::RaysTraced& rays) {
+        job_.report.primaryRays += rays.primary;
+        job_.report.raysTraced += rays.all;
     }
 
     RenderJob& job_;

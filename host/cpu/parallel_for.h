@@ -2,6 +2,8 @@
 // that draws cheap background rows takes more of them.
 #pragma once
 
+#include "cpu/ray_count.h"
+
 #include <atomic>
 #include <cstdint>
 #include <thread>
@@ -9,24 +11,34 @@
 
 namespace rt::cpu {
 
-// Runs work(item) for every item on `threads` threads (this one among them); returns the sum
-// of what the calls return (the rays they traced).
+// What the items traced: the sum of what the calls return (their primary rays), and every ray
+// they traced, as ray_count.h counts them.
+struct RaysTraced {
+    std::uint64_t primary = 0;
+    std::uint64_t all = 0;
+};
+
+// Runs work(item) for every item on `threads` threads (this one among them).
 template <class Work>
-std::uint64_t parallelFor(std::size_t items, unsigned threads, const Work& work) {
+RaysTraced parallelFor(std::size_t items, unsigned threads, const Work& work) {
     std::atomic<std::size_t> next{0};
-    std::vector<std::uint64_t> sums(std::max(1u, threads), 0);
+    std::vector<RaysTraced> sums(std::max(1u, threads));
     const auto worker = [&](unsigned thread) {
+        const std::uint64_t before = raysTraced;
         std::uint64_t own = 0;  // on the thread's stack: no cache line shared with another
         for (std::size_t item = next++; item < items; item = next++) own += work(item);
-        sums[thread] = own;
+        sums[thread] = {own, raysTraced - before};
     };
     {
         std::vector<std::jthread> pool;
         for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker, i);
         worker(0);
     }
-    std::uint64_t total = 0;
-    for (const std::uint64_t s : sums) total += s;
+    RaysTraced total;
+    for (const RaysTraced& s : sums) {
+        total.primary += s.primary;
+        total.all += s.all;
+    }
     return total;
 }
 

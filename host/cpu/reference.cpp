@@ -1,6 +1,7 @@
 #include "cpu/reference.h"
 
 #include "cpu/primary_hit.h"
+#include "cpu/ray_count.h"
 #include "cpu/sampling.h"
 
 #include <algorithm>
@@ -124,6 +125,7 @@ template <class Real>
 void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool primary, int leaving,
                                  bool leavingInside, bool uncertain, bool doubtCounts,
                                  bool untilUncertain, HitR& hit, bool& doubt) {
+    countRay();
     doubt = false;
     hit = HitR{};
     std::uint32_t hitOrder = 0;
@@ -169,6 +171,7 @@ template <class Real>
 bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
                                Real distanceError, int leaving, std::uint32_t light,
                                glm::vec3 fromLight, bool uncertain, bool& doubt) {
+    countRay();
     doubt = false;
     bool blocked = false;
     const BoxGrowth growth = rayGrowth(scene, shadowRay, uncertain);

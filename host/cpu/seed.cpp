@@ -1,5 +1,6 @@
 #include "cpu/seed.h"
 
+#include "cpu/ray_count.h"
 #include "cpu/traversal.h"
 
 #include <cmath>
@@ -31,6 +32,7 @@ bool hitSphere(const Ray& r, const gpu::GpuSphere& s, float& t) {
 }
 
 void closestSphere(const SceneBuffers& scene, const Ray& r, bool primary, float& t, int& closest) {
+    countRay();
     closest = -1;
     // Without a tree, the tutorial's own loop: every sphere in file order (so an equal hit keeps
     // the first), as the kernel's constant trip count.
@@ -67,6 +69,7 @@ void closestSphere(const SceneBuffers& scene, const Ray& r, bool primary, float&
 
 bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t, std::uint32_t light,
               glm::vec3 fromLight) {
+    countRay();
     if (scene.nodes.empty()) {  // as closestSphere's loop without a tree
         for (const gpu::GpuSphere& s : scene.spheres)
             if (hitSphere(lightRay, s, t)) return true;

@@ -28,6 +28,7 @@ RenderReport& RenderReport::operator+=(const RenderReport& other) {
     readbackMs += other.readbackMs;
     traceMs += other.traceMs;
     primaryRays += other.primaryRays;
+    raysTraced += other.raysTraced;
     refinedPixels += other.refinedPixels;
     method = other.method;
     tally.pixels += other.tally.pixels;

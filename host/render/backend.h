@@ -62,6 +62,9 @@ struct RenderReport {
     // raytrace-bench compares.
     double traceMs = 0;
     std::uint64_t primaryRays = 0;    // sample positions traced, counted by the kernel
+    // Every ray traced: primary, reflected and shadow rays (host/cpu/ray_count.h). Counted by
+    // the CPU backend alone (0 on the GPU, whose kernel counts primary rays only).
+    std::uint64_t raysTraced = 0;
     std::uint64_t refinedPixels = 0;  // adaptive sampling: pixels given more than one ray
     std::vector<std::string> notes;  // what the backend chose, and why
     Method method = Method::seed;    // and its counts, which renderNotes() words

@@ -417,6 +417,7 @@ private:
         report_.pixelsOnCpu[why] += positions.size();
         const Timer timer;
         const unsigned threads = positions.size() > 1024 ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
+        // Primary rays alone: the device's part of these pixels' rays is not counted.
         report_.primaryRays += cpu::parallelFor(positions.size(), threads, [&](std::size_t i) {
             const glm::uvec2 at = gpu::unpackPosition(positions[i]);
             return cpuRun(cpu::PixelRun{.first = at,
@@ -424,7 +425,7 @@ private:
                                         .rgb = &job_.image.pixels[job_.indexOf(at)],
                                         .flags = &job_.flags[job_.indexOf(at)]},
                           levels);
-        });
+        }).primary;
         report_.traceMs += timer.milliseconds();
     }
 
