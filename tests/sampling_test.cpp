@@ -66,6 +66,15 @@ TEST(AdaptiveLevels, TogetherAreTheNineByNineGridEachCellOnce) {
     EXPECT_EQ(positions, grid);
 }
 
+// What a pixel takes whatever its samples: a grid whole, adaptive's first nine (the last
+// level only where they differ), the first pass's one ray.
+TEST(AdaptiveLevels, EveryRefinedPixelTakesTheFirstNineAtLeast) {
+    EXPECT_EQ(leastSamples(adaptiveLevels()), 9u);
+    EXPECT_EQ(leastSamples(gridLevels(4)), 16u);
+    EXPECT_EQ(leastSamples(firstPass({.adaptive = true})), 1u);
+    EXPECT_EQ(leastSamples(SampleLevels{gridSamples(1), gridSamples(2)}), 1u);
+}
+
 TEST(PixelsToRefine, AreThePixelsBesideADifferenceBeyondTheThreshold) {
     Image coarse(6, 5);
     coarse.at(2, 2) = {0, 9, 0};  // 9 steps of green on a black image

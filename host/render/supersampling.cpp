@@ -47,6 +47,13 @@ SampleLevels firstPass(const Sampling& sampling) {
     return gridLevels(sampling.adaptive ? 1 : sampling.gridSize);
 }
 
+std::size_t leastSamples(const SampleLevels& levels) {
+    std::size_t samples = 0;
+    for (std::size_t level = 0; level < levels.size(); ++level)
+        if (level == 0 || level + 1 < levels.size()) samples += levels[level].size();
+    return samples;
+}
+
 const SampleLevels& adaptiveLevels() {
     static const SampleLevels levels = [] {
         SampleLevels result{gridSamples(1)};

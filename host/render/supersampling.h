@@ -42,6 +42,9 @@ struct SampleCell {
 // than the threshold.
 using SampleLevels = std::vector<std::vector<SampleCell>>;
 
+// The samples every pixel takes: each level but the last, or the only one.
+std::size_t leastSamples(const SampleLevels& levels);
+
 // A fixed grid's samples, row by row: one level.
 std::vector<SampleCell> gridSamples(int gridSize);
 SampleLevels gridLevels(int gridSize);

@@ -416,7 +416,11 @@ private:
         if (positions.empty()) return;
         report_.pixelsOnCpu[why] += positions.size();
         const Timer timer;
-        const unsigned threads = positions.size() > 1024 ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
+        // Every core once there are more than 1024 samples to trace (a pixel adaptive sampling
+        // refines takes 9 at least), one thread below that, where starting a thread would cost
+        // more than it saves.
+        const std::size_t samples = positions.size() * leastSamples(levels);
+        const unsigned threads = samples > 1024 ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
         // Primary rays alone: the device's part of these pixels' rays is not counted.
         report_.primaryRays += cpu::parallelFor(positions.size(), threads, [&](std::size_t i) {
             const glm::uvec2 at = gpu::unpackPosition(positions[i]);
