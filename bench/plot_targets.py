@@ -236,7 +236,7 @@ TARGETS = [
     ("12.6", "default scene, whole process, warm, gpu ≤ 60 ms",
      lambda rows: ("not measured by raytrace-bench: `scripts/measure-startup` (docs/performance.md, section 5)", "see there")),
     ("12.7", "real GPU: 3840 × 2160, 512 spheres < 16 ms",
-     lambda rows: ("no GPU here; expected 8 to 20 ms for seed (docs/performance.md, section 9)", "—")),
+     lambda rows: ("no GPU here; expected 4 to 20 ms for seed (docs/performance.md, section 9)", "—")),
     ("13 time", "auto ≤ 1.3 × seed on every scene, both backends; 4096 ≤ 2 × 512 for auto and robust", target_auto_time),
     ("13 doubt", "retraced ≤ 10 × robust's bad pixels (stress), ≤ 1 % (dense); auto 0 pixels > 1 step off", target_auto_doubt),
 ]
