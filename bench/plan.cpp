@@ -214,8 +214,8 @@ private:
     const std::vector<std::string>& peers_;
 };
 
-// The middle of the scene's image, `size` large: where the spheres are (the default scene's
-// three edges meet there), so that a tiny plan's rays bounce, cast shadows and refine too.
+// The middle of the scene's image, `size` large: where the default scene's three spheres meet,
+// so that a tiny plan's rays bounce, cast shadows and refine too.
 Scene cropped(Scene scene, Size size) {
     if (size.width <= 0) return scene;
     const double dx = (scene.width - size.width) / 2, dy = (scene.height - size.height) / 2;

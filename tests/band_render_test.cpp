@@ -57,6 +57,9 @@ TEST_P(Bands, GiveTheImageOfOneRender) {
     EXPECT_EQ(bandReport.tally, wholeReport.tally);
     if (!settings.sampling.adaptive) {
         EXPECT_EQ(bandReport.primaryRays, wholeReport.primaryRays);
+        // The CPU twin's count of every ray adds up over the bands too (none on the GPU).
+        EXPECT_EQ(bandReport.raysTraced, wholeReport.raysTraced);
+        EXPECT_EQ(wholeReport.raysTraced > wholeReport.primaryRays, !c.gpu);
     }
 }
 
