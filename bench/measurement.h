@@ -38,6 +38,8 @@ struct Measurement {
     std::uint64_t retracedPixels = 0;  // auto: pixels traced again in double
     std::uint64_t sphereTests = 0;  // where the peer counts them (tutorial)
     std::uint64_t raysTraced = 0;   // every ray, where the peer counts them (cpu)
+    // The case's time over its BenchCase::versus peer's, render by render in turn: their median.
+    double versusRatio = 0;
     double loadAverage = 0;  // the host's 1-minute load when the case began: is it shared?
     std::optional<ImageError> numerical;  // against the reference method, same samples
     std::optional<ImageError> sampling;   // against the converged image

@@ -188,8 +188,11 @@ public:
     // The CPU backend on one thread, seed and auto, against the tutorial's one thread.
     void addOneThread(std::size_t scene) {
         if (std::find(peers_.begin(), peers_.end(), referencePeer) == peers_.end()) return;
-        for (const Method method : {Method::seed, Method::automatic})
+        const bool tutorial = std::find(peers_.begin(), peers_.end(), "tutorial") != peers_.end();
+        for (const Method method : {Method::seed, Method::automatic}) {
             add(groupOneThread, scene, referencePeer, method, {}, false, Accel::automatic, 1);
+            if (tutorial) plan_.cases.back().versus = "tutorial";
+        }
     }
 
 private:

@@ -45,7 +45,7 @@ NUMBERS = {"width", "height", "spheres", "median_ms", "min_ms", "max_ms", "wall_
 OPTIONAL_NUMBERS = {"threshold", "threads", "reference_spp", "num_bad_fraction", "num_max_step",
                     "num_psnr_db", "bad_fraction", "max_step", "psnr_db", "sphere_tests"}
 # Columns that later versions of raytrace-bench added: an older CSV without them still reads.
-LATER_NUMBERS = {"build_ms", "retraced_pixels", "rays_traced"}
+LATER_NUMBERS = {"build_ms", "retraced_pixels", "rays_traced", "versus_ratio"}
 TEXT = {"plan", "date", "commit", "host_cpu", "group", "scene", "peer", "device", "driver",
         "method", "accel", "reference_method", "spp"}
 # A ray-sphere test (the tutorial's hitSphere: a difference, two dot products, a square and a

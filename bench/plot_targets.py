@@ -172,13 +172,20 @@ def target_beats_tutorial(rows):
     versus = worst((ratio(ms(found, s, p, m), ms(found, s, "tutorial", "own")), f"{s} {p} {m}")
                    for s in scenes for p in BACKENDS for m in ("seed", "auto"))
     # Each method's worst apart: the twin's own per-ray cost (seed) and the default method's.
-    alone_of = {m: worst((ratio(r["median_ms"], ms(found, r["scene"], "tutorial", "own")), r["scene"])
-                         for r in rows if r["group"] == "one-thread" and r["method"] == m)
+    # A one-thread case rendered in turn with the tutorial (versus_ratio, render for render)
+    # gives that ratio; an older results file's, the ratio of the two cases' medians.
+    def alone_ratio(r):
+        if r.get("versus_peer") == "tutorial" and r.get("versus_ratio"):
+            return r["versus_ratio"]
+        return ratio(r["median_ms"], ms(found, r["scene"], "tutorial", "own"))
+    one_thread = [r for r in rows if r["group"] == "one-thread"]
+    alone_of = {m: worst((alone_ratio(r), r["scene"]) for r in one_thread if r["method"] == m)
                 for m in ("seed", "auto")}
     alone = worst((w[0], f"{w[1]} {m}") for m, w in alone_of.items() if w)
+    in_turn = bool(one_thread) and all(r.get("versus_ratio") for r in one_thread)
     figure = (f"worst backend ÷ tutorial (seed, auto): {ratio_text(versus)}; "
-              f"cpu on 1 thread ÷ tutorial, worst: seed {ratio_text(alone_of['seed'])}, "
-              f"auto {ratio_text(alone_of['auto'])}")
+              f"cpu on 1 thread ÷ tutorial{' (rendered in turn)' if in_turn else ''}, worst: "
+              f"seed {ratio_text(alone_of['seed'])}, auto {ratio_text(alone_of['auto'])}")
     if versus is None or alone is None:
         return figure, "not measured"
     return figure, "met" if versus[0] < 1 and alone[0] <= 1.2 else "not met"

@@ -94,6 +94,8 @@ const std::vector<Column>& columns() {
          }},
         {"sphere_tests", [](const Row& r) { return r.m.sphereTests ? integer(r.m.sphereTests) : std::string(); }},
         {"rays_traced", [](const Row& r) { return r.m.raysTraced ? integer(r.m.raysTraced) : std::string(); }},
+        {"versus_peer", [](const Row& r) { return r.m.what.versus; }},
+        {"versus_ratio", [](const Row& r) { return r.m.what.versus.empty() ? std::string() : number(r.m.versusRatio); }},
         {"fma_per_s", [](const Row& r) { return number(r.run.fmaPerSecond); }},
         {"reference_spp", [](const Row& r) {
              return r.m.sampling ? integer(std::uint64_t(r.plan.referenceGrid * r.plan.referenceGrid))

@@ -131,18 +131,24 @@ Measurement Runner::run(const BenchCase& c) {
     if (onceSeconds(c) <= ownWarmUpSeconds)
         renderer.render(scene, {.method = c.method, .accel = c.accel});  // caches, the JIT
 
-    std::vector<double> traces, walls, builds;
+    // The versus peer renders before each of the case's renders, so that each pair sees the
+    // same load; its own case (another row) keeps its repeats apart.
+    Renderer* versus = c.versus.empty() ? nullptr : peer(c.versus).renderer.get();
+    if (versus) versus->render(scene, {});  // its caches warm as the case's are
+    std::vector<double> traces, walls, builds, ratios;
     RenderRecord last;
     double elapsed = 0;
     const RepeatRule& rule = plan_.repeat;
     while (int(traces.size()) < rule.minRuns ||
            (elapsed < rule.minSeconds && int(traces.size()) < rule.maxRuns)) {
         const Timer timer;
+        const double versusMs = versus ? versus->render(scene, {}).traceMs : 0;
         last = renderer.render(scene, choice);
         elapsed += timer.milliseconds() / 1000;
         traces.push_back(last.traceMs);
         walls.push_back(last.wallMs);
         builds.push_back(last.buildMs);
+        if (versus) ratios.push_back(last.traceMs / versusMs);
     }
     const Image& image = last.image;
     const OneOff& oneOff = state.methods.at(c.method);
@@ -165,6 +171,7 @@ Measurement Runner::run(const BenchCase& c) {
         .retracedPixels = last.retracedPixels,
         .sphereTests = last.sphereTests,
         .raysTraced = last.raysTraced,
+        .versusRatio = ratios.empty() ? 0 : median(ratios),
         .loadAverage = load,
     };
     if (!c.errors) return m;

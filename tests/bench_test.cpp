@@ -66,7 +66,7 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
           "spheres", "lights", "peer", "device", "driver", "threads", "method", "accel", "reference_method",
           "spp", "threshold", "runs", "median_ms", "min_ms", "max_ms", "wall_median_ms", "build_ms", "setup_ms",
           "pipeline_ms", "first_dispatch_ms", "primary_rays", "rays_per_pixel", "refined_pixels",
-          "retraced_pixels", "sphere_tests", "rays_traced", "fma_per_s",
+          "retraced_pixels", "sphere_tests", "rays_traced", "versus_peer", "versus_ratio", "fma_per_s",
           "reference_spp", "num_bad_fraction", "num_max_step", "num_psnr_db", "bad_fraction",
           "max_step", "psnr_db"})
         EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
@@ -351,6 +351,13 @@ TEST(BenchInput, TheTargetsSmokePlanRecordsThreadsAndRetracedPixels) {
         const bool alone = row.at("group") == bench::groupOneThread;
         if (row.at("peer") == "cpu") {
             EXPECT_EQ(number(row, "threads"), alone ? 1 : 2) << row.at("scene");
+        }
+        // The one-thread cases render in turn with the tutorial, render for render.
+        EXPECT_EQ(row.at("versus_peer"), alone ? "tutorial" : "") << row.at("scene");
+        if (alone) {
+            EXPECT_GT(number(row, "versus_ratio"), 0) << row.at("scene");
+        } else {
+            EXPECT_EQ(row.at("versus_ratio"), "") << row.at("scene");
         }
         if (row.at("peer") == "tutorial") {
             EXPECT_EQ(row.at("retraced_pixels"), "");

@@ -267,21 +267,20 @@ TEST(PlotTargets, WeighsAdaptiveByItsRaysAndSetsTheGpuBesideTheCpuTwin) {
 
 // 12.5's one-thread half, each method apart: the twin's own per-ray cost (seed) must not hide
 // behind the default method's (auto), nor auto's behind seed's. Worked out here from the CSV:
-// each method's largest one-thread time over the tutorial's on the same scene.
+// each method's largest one-thread ratio to the tutorial, measured render for render in turn
+// with it (versus_ratio), not the ratio of two cases' medians taken seconds apart.
 TEST(PlotTargets, GivesEachMethodsOneThreadRatioToTheTutorial) {
     const std::vector<std::string> row = plottedTargetRow("| 12.5 |");
     ASSERT_EQ(row.size(), 4u);
     const std::vector<CsvRow> rows = readRows(test::readText(targets));
-    std::map<std::string, double> tutorial;
-    for (const CsvRow& r : rows)
-        if (r.at("peer") == "tutorial" && r.at("spp") == "1") tutorial[r.at("scene")] = std::stod(r.at("median_ms"));
-    std::string expected = "cpu on 1 thread ÷ tutorial, worst:";
+    std::string expected = "cpu on 1 thread ÷ tutorial (rendered in turn), worst:";
     for (const char* method : {"seed", "auto"}) {
         double most = 0;
         std::string where;
         for (const CsvRow& r : rows) {
             if (r.at("group") != "one-thread" || r.at("method") != method) continue;
-            const double value = std::stod(r.at("median_ms")) / tutorial.at(r.at("scene"));
+            EXPECT_EQ(r.at("versus_peer"), "tutorial") << r.at("scene");
+            const double value = std::stod(r.at("versus_ratio"));
             if (value > most) most = value, where = r.at("scene");
         }
         ASSERT_FALSE(where.empty()) << method;
