@@ -95,7 +95,7 @@ const std::vector<Peer>& allPeers() {
              return backendRenderer(makeBackend({.kind = BackendKind::cpu, .threads = o.threads}));
          },
          .threads = [](const Renderer&, const PeerOptions& o) { return o.threads ? o.threads : cores(); }},
-        {.name = "tutorial",
+        {.name = tutorialPeer,
          .summary = "the tutorial's algorithm as plain C++ on one thread",
          .make = [](const PeerOptions&) -> std::unique_ptr<Renderer> { return std::make_unique<TutorialRenderer>(); },
          .threads = [](const Renderer&, const PeerOptions&) { return 1u; },

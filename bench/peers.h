@@ -36,5 +36,7 @@ const Peer& peerNamed(const std::string& name);  // InputError listing the known
 // Whose images every error is measured against: the CPU backend, whose arithmetic is the
 // C++ compiler's and so the same on every machine.
 inline constexpr const char* referencePeer = "cpu";
+// The tutorial's own code, on one thread: what the one-thread cases render in turn with.
+inline constexpr const char* tutorialPeer = "tutorial";
 
 }  // namespace rt::bench

@@ -187,15 +187,17 @@ public:
 
     // The CPU backend on one thread, seed and auto, against the tutorial's one thread.
     void addOneThread(std::size_t scene) {
-        if (std::find(peers_.begin(), peers_.end(), referencePeer) == peers_.end()) return;
-        const bool tutorial = std::find(peers_.begin(), peers_.end(), "tutorial") != peers_.end();
+        if (!has(referencePeer)) return;
         for (const Method method : {Method::seed, Method::automatic}) {
             add(groupOneThread, scene, referencePeer, method, {}, false, Accel::automatic, 1);
-            if (tutorial) plan_.cases.back().versus = "tutorial";
+            if (has(tutorialPeer)) plan_.cases.back().versus = tutorialPeer;
         }
     }
 
 private:
+    bool has(const std::string& peer) const {
+        return std::find(peers_.begin(), peers_.end(), peer) != peers_.end();
+    }
     std::size_t addScene(const std::string& name, Scene scene) {
         scene.source = name;
         plan_.scenes.push_back({name, std::move(scene)});

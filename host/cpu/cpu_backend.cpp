@@ -64,10 +64,6 @@ private:
     unsigned threads_;
 };
 
-unsigned threadsOrEveryCore(unsigned threads) {
-    return threads ? threads : std::max(1u, std::thread::hardware_concurrency());
-}
-
 class CpuBackend final : public Backend {
 public:
     explicit CpuBackend(unsigned threads) : threads_(threadsOrEveryCore(threads)) {}
@@ -86,6 +82,10 @@ private:
 };
 
 }  // namespace
+
+unsigned threadsOrEveryCore(unsigned threads) {
+    return threads ? threads : std::max(1u, std::thread::hardware_concurrency());
+}
 
 std::unique_ptr<Backend> makeCpuBackend(unsigned threads) {
     return std::make_unique<CpuBackend>(threads);

@@ -62,8 +62,9 @@ struct RenderReport {
     // raytrace-bench compares.
     double traceMs = 0;
     std::uint64_t primaryRays = 0;    // sample positions traced, counted by the kernel
-    // Every ray traced: primary, reflected and shadow rays (host/cpu/ray_count.h). Counted by
-    // the CPU backend alone (0 on the GPU, whose kernel counts primary rays only).
+    // Every ray traced: primary, reflected and shadow rays (host/cpu/ray_count.h). Counted where
+    // the CPU twin renders the whole job (the CPU backend, or a GPU job its device cannot run);
+    // 0 where the kernel traced, which counts primary rays only.
     std::uint64_t raysTraced = 0;
     std::uint64_t refinedPixels = 0;  // adaptive sampling: pixels given more than one ray
     std::vector<std::string> notes;  // what the backend chose, and why

@@ -13,7 +13,6 @@
 #include "vulkan/workgroup_order.h"
 
 #include <algorithm>
-#include <thread>
 
 namespace rt::vulkan {
 
@@ -420,7 +419,7 @@ private:
         // refines takes 9 at least), one thread below that, where starting a thread would cost
         // more than it saves.
         const std::size_t samples = positions.size() * leastSamples(levels);
-        const unsigned threads = samples > 1024 ? std::max(1u, std::thread::hardware_concurrency()) : 1u;
+        const unsigned threads = samples > 1024 ? threadsOrEveryCore(0) : 1u;
         // Primary rays alone: the device's part of these pixels' rays is not counted.
         report_.primaryRays += cpu::parallelFor(positions.size(), threads, [&](std::size_t i) {
             const glm::uvec2 at = gpu::unpackPosition(positions[i]);
