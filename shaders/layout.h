@@ -38,6 +38,19 @@ RT_SHARED uvec2 tileCell(uint index) {
                  ((index >> 1) & 1u) | ((index >> 2) & 2u) | ((index >> 3) & 4u));
 }
 
+// Which workgroup of the tile dispatch workgroup `workgroup` (of `groups`) draws: each axis
+// scattered by its own stride, x's in the low 16 bits of `strides` and y's in the high ones (a
+// permutation where each is coprime with its axis's count; 1 keeps the order). lavapipe hands
+// each thread one contiguous block of workgroups, whole rows of them, so scattered rows give
+// every thread a share of the costly parts of the image (host/vulkan/workgroup_order.h). One
+// remainder an axis: lavapipe divides integers lane by lane, and a remainder over the whole
+// dispatch's count and then a column and a row out of it cost up to a quarter of a 1-spp
+// trace (docs/performance.md, section 9).
+RT_SHARED uvec2 scatteredWorkgroup(uvec2 workgroup, uvec2 groups, uint strides) {
+    return uvec2(workgroup.x * (strides & 0xffffu) % groups.x,
+                 workgroup.y * (strides >> 16) % groups.y);
+}
+
 // The scene reaches the kernel through uniform texel buffers, whose texels hold the structs
 // below byte for byte (RGBA32F for float data, RGBA32UI for double): lavapipe reads a texel
 // buffer about 8 times faster than a storage buffer in a loop (docs/performance.md).
@@ -297,11 +310,9 @@ RT_STRUCT(PushConstants) {
     uint gridSize;
     uint sampleFlags;  // RT_SAMPLE_...
     float threshold;   // RT_SAMPLE_UNSETTLED: in 8-bit steps
-    // Workgroup w of a dispatch draws the tile's workgroup w * workgroupStride mod (their
-    // number): 1 keeps them in order. lavapipe hands each thread one contiguous block of
-    // workgroups, so a stride that scatters them gives every thread a share of the costly
-    // parts of the image (host/vulkan/workgroup_order.h).
-    uint workgroupStride;
+    // The order the dispatch's workgroups draw the tile in: scatteredWorkgroup's strides,
+    // x's in the low 16 bits and y's in the high ones (host/vulkan/workgroup_order.h).
+    uint workgroupStrides;
     // RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE: the samples this invocation traces, cellCount of them
     // from firstCell (the grid's cell, row by row; adaptive sampling's sample, level by level):
     // a chunk of them where the device's loop budget holds no more.
@@ -333,7 +344,7 @@ static_assert(sizeof(PushConstants) == 80 && offsetof(PushConstants, sceneExtent
               offsetof(PushConstants, remainingBound) == 32 &&
               offsetof(PushConstants, maxBounces) == 44 && offsetof(PushConstants, sampleX) == 48 &&
               offsetof(PushConstants, sampleFlags) == 60 && offsetof(PushConstants, threshold) == 64 &&
-              offsetof(PushConstants, workgroupStride) == 68 &&
+              offsetof(PushConstants, workgroupStrides) == 68 &&
               offsetof(PushConstants, firstCell) == 72 && offsetof(PushConstants, cellCount) == 76);
 }  // namespace rt::gpu
 #endif

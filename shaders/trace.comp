@@ -122,14 +122,13 @@ uint averagePixel(SAMPLE_SUM_T s) {
     return packPixel(average, s.flags);
 }
 
-// The tile position this invocation draws: its workgroup moved to workgroup
-// w * push.workgroupStride mod n (a permutation: the host picks a stride coprime with n), and
-// within it the cell layout.h's tileCell gives, so that a subgroup's lanes trace neighbours.
+// The tile position this invocation draws: the workgroup layout.h's scatteredWorkgroup moves its
+// workgroup to, and within it the cell layout.h's tileCell gives, so that a subgroup's lanes
+// trace neighbours.
 uvec2 tilePosition() {
-    const uint groupsX = gl_NumWorkGroups.x;
-    const uint groups = groupsX * gl_NumWorkGroups.y;
-    const uint w = (gl_WorkGroupID.y * groupsX + gl_WorkGroupID.x) * push.workgroupStride % groups;
-    return uvec2(w % groupsX, w / groupsX) * gl_WorkGroupSize.xy + tileCell(gl_LocalInvocationIndex);
+    const uvec2 workgroup =
+        scatteredWorkgroup(gl_WorkGroupID.xy, gl_NumWorkGroups.xy, push.workgroupStrides);
+    return workgroup * gl_WorkGroupSize.xy + tileCell(gl_LocalInvocationIndex);
 }
 
 #if defined(RT_SAMPLE_LOOP)
@@ -209,8 +208,8 @@ void traceSamples(uint item, uvec2 pixel, out uint traced) {
 #if defined(RT_ONE_SAMPLE)
 // A render's one sample of each pixel of a tile, written straight to it: the build of a 1-spp
 // render (host/render/variant.h's SampleKernel::single), with no code for sums or pixel lists,
-// which lavapipe 22.3 would run masked in every invocation. The same pixel as the build below
-// gives for a dispatch with RT_SAMPLE_FIRST and RT_SAMPLE_LAST.
+// which lavapipe 22.3 would run masked in every invocation, nor for counting its samples. The
+// same pixel as the build below gives for a dispatch with RT_SAMPLE_FIRST and RT_SAMPLE_LAST.
 void main() {
     const uvec2 id = tilePosition();
     if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
@@ -218,7 +217,8 @@ void main() {
     loopBudget = push.loopBudget;
     uint flags;
     const VEC3 colour = traceSample(samplePosition(pixel, push.sampleX, push.sampleY, push.gridSize), flags);
-    countSamples(1u);
+    // No countSamples: each of the tile's pixels takes one sample, which the host counts (a
+    // subgroup sum and an atomic cost lavapipe a tenth of a 1-spp trace of the default scene).
     pixels[id.y * push.tileWidth + id.x] = packPixel(colour, flags);
 }
 #else

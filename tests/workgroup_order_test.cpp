@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <set>
 #include <utility>
+#include <vector>
 
 namespace rt {
 namespace {
@@ -39,15 +40,54 @@ TEST(WorkgroupOrder, EachSubgroupOfLanesDrawsABlockOfNeighbours) {
     }
 }
 
+// What lavapipe's first thread draws of a dispatch: its first half of the workgroups, in
+// order (two threads, lp_cs_tpool.c's contiguous blocks).
+std::vector<glm::uvec2> firstThreadsWorkgroups(glm::uvec2 groups, unsigned strides) {
+    std::vector<glm::uvec2> drawn;
+    for (unsigned w = 0; w < groups.x * groups.y / 2; ++w)
+        drawn.push_back(gpu::scatteredWorkgroup({w % groups.x, w / groups.x}, groups, strides));
+    return drawn;
+}
+
 TEST(WorkgroupOrder, ScatteredWorkgroupsArePermutations) {
-    for (const auto& [width, height] : {std::pair{640, 480}, {320, 240}, {17, 9}, {8, 8}}) {
+    for (const auto& [width, height] :
+         {std::pair{640, 480}, {320, 240}, {17, 9}, {8, 8}, {4096, 8}, {8, 4096}, {40, 24}}) {
         const glm::uvec2 groups = vulkan::workgroupsOf(unsigned(width), unsigned(height));
-        const unsigned n = groups.x * groups.y;
-        const unsigned stride = vulkan::workgroupStride(width, height, true);
-        std::set<unsigned> seen;
-        for (unsigned w = 0; w < n; ++w) seen.insert(w * stride % n);
-        EXPECT_EQ(seen.size(), std::size_t(n)) << width << " x " << height;
-        EXPECT_EQ(vulkan::workgroupStride(width, height, false), 1u);
+        for (const bool scatter : {true, false}) {
+            const unsigned strides = vulkan::workgroupStrides(width, height, scatter);
+            std::set<std::pair<unsigned, unsigned>> seen;
+            for (unsigned y = 0; y < groups.y; ++y)
+                for (unsigned x = 0; x < groups.x; ++x) {
+                    const glm::uvec2 drawn = gpu::scatteredWorkgroup({x, y}, groups, strides);
+                    ASSERT_LT(drawn.x, groups.x);
+                    ASSERT_LT(drawn.y, groups.y);
+                    seen.insert({drawn.x, drawn.y});
+                    if (!scatter) {
+                        EXPECT_EQ(drawn, glm::uvec2(x, y));
+                    }
+                }
+            EXPECT_EQ(seen.size(), std::size_t(groups.x) * groups.y) << width << " x " << height;
+        }
+    }
+}
+
+// The point of the order: a thread's block of workgroups reaches both halves of the tile,
+// across its rows, or along its one row of workgroups.
+TEST(WorkgroupOrder, EachThreadsBlockReachesBothHalvesOfTheTile) {
+    for (const auto& [width, height] : {std::pair{640, 480}, {320, 240}, {4096, 8}, {40, 24}}) {
+        const glm::uvec2 groups = vulkan::workgroupsOf(unsigned(width), unsigned(height));
+        const unsigned axis = groups.y > 1 ? 1 : 0;  // rows, or the one row's columns
+        bool near = false, far = false;
+        for (const glm::uvec2 drawn : firstThreadsWorkgroups(groups, vulkan::workgroupStrides(width, height, true))) {
+            near = near || drawn[axis] < groups[axis] / 2;
+            far = far || drawn[axis] >= groups[axis] / 2;
+        }
+        EXPECT_TRUE(near && far) << width << " x " << height;
+        // In order, the first thread draws only the first half.
+        far = false;
+        for (const glm::uvec2 drawn : firstThreadsWorkgroups(groups, vulkan::workgroupStrides(width, height, false)))
+            far = far || drawn[axis] >= (groups[axis] + 1) / 2;
+        EXPECT_FALSE(far) << width << " x " << height;
     }
 }
 

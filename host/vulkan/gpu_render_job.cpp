@@ -187,7 +187,7 @@ private:
             .gridSize = cell.n,
             .sampleFlags = sampleFlags,
             .threshold = sampling_.threshold,
-            .workgroupStride = workgroupStride(tile.width, tile.height, device_.quirks.hostCpu),
+            .workgroupStrides = workgroupStrides(tile.width, tile.height, device_.quirks.hostCpu),
             .firstCell = firstCell,
             .cellCount = cellCount,
         };
@@ -340,6 +340,9 @@ private:
         for (Tile tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
             tile.y += job_.rows.first;  // the kernel draws pixels of the whole image
             if (grid) addSampleLoops<Row>(pipeline, deviceScene, tile, levels, how, 0u);
+            // The one-sample build counts no samples: one for each of the tile's pixels.
+            if (sampling == SampleKernel::single)
+                report_.primaryRays += std::uint64_t(tile.width) * std::uint64_t(tile.height);
             for (std::size_t k = 0; k < cells.size() && !grid; ++k) {
                 const std::uint32_t sampleFlags = (k == 0 ? RT_SAMPLE_FIRST : 0u) |
                                                   (k + 1 == cells.size() ? RT_SAMPLE_LAST : 0u);

@@ -1,14 +1,16 @@
 // The order a dispatch's workgroups draw their part of the tile in (PushConstants::
-// workgroupStride, shaders/trace.comp's tilePosition()). On a device that is this machine's
-// CPU, lavapipe gives each thread one contiguous block of workgroups (Mesa's lp_cs_tpool.c), so
-// a thread that draws empty sky waits for one that draws the spheres; a stride near n times the
-// golden ratio sends each block all over the tile. Elsewhere workgroups keep their order.
+// workgroupStrides, layout.h's scatteredWorkgroup). On a device that is this machine's CPU,
+// lavapipe gives each thread one contiguous block of workgroups (Mesa's lp_cs_tpool.c): a band
+// of whole rows of them, so a thread that draws empty sky waits for one that draws the spheres.
+// A stride near n times the golden ratio along each axis sends each band all over the tile.
+// Elsewhere workgroups keep their order.
 #pragma once
 
 #include "layout.h"
 
 #include <glm/vec2.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <numeric>
 
@@ -20,14 +22,21 @@ inline glm::uvec2 workgroupsOf(std::uint32_t width, std::uint32_t height) {
             (height + RT_WORKGROUP_SIZE_Y - 1) / RT_WORKGROUP_SIZE_Y};
 }
 
-// The stride for a tile of width x height pixels.
-inline std::uint32_t workgroupStride(int width, int height, bool scatter) {
-    const glm::uvec2 groups = workgroupsOf(std::uint32_t(width), std::uint32_t(height));
-    const std::uint32_t workgroups = groups.x * groups.y;
-    if (!scatter || workgroups < 3) return 1;
-    std::uint32_t stride = std::uint32_t(double(workgroups) * 0.6180339887498949);
-    while (std::gcd(stride, workgroups) != 1) ++stride;  // a permutation of 0 ... n - 1
+// A stride that scatters n workgroups along one axis: coprime with n, so a permutation of
+// 0 ... n - 1, and below 2^16, as scatteredWorkgroup packs two (n itself is at most
+// maxComputeWorkGroupCount, 65 535 on lavapipe).
+inline std::uint32_t scatterStride(std::uint32_t n) {
+    if (n < 3 || n > 0xffffu) return 1;
+    std::uint32_t stride = std::max(2u, std::uint32_t(double(n) * 0.6180339887498949));
+    while (std::gcd(stride, n) != 1) ++stride;
     return stride;
+}
+
+// The strides for a tile of width x height pixels, packed as scatteredWorkgroup takes them.
+inline std::uint32_t workgroupStrides(int width, int height, bool scatter) {
+    if (!scatter) return 1u | 1u << 16;
+    const glm::uvec2 groups = workgroupsOf(std::uint32_t(width), std::uint32_t(height));
+    return scatterStride(groups.x) | scatterStride(groups.y) << 16;
 }
 
 }  // namespace rt::vulkan
