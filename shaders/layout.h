@@ -44,8 +44,8 @@ RT_SHARED uvec2 tileCell(uint index) {
 // each thread one contiguous block of workgroups, whole rows of them, so scattered rows give
 // every thread a share of the costly parts of the image (host/vulkan/workgroup_order.h). One
 // remainder an axis: lavapipe divides integers lane by lane, and a remainder over the whole
-// dispatch's count and then a column and a row out of it cost up to a quarter of a 1-spp
-// trace (docs/performance.md, section 9).
+// dispatch's count and then a column and a row out of it cost a sixth of a large 1-spp trace
+// (docs/performance.md, section 9).
 RT_SHARED uvec2 scatteredWorkgroup(uvec2 workgroup, uvec2 groups, uint strides) {
     return uvec2(workgroup.x * (strides & 0xffffu) % groups.x,
                  workgroup.y * (strides >> 16) % groups.y);

@@ -77,15 +77,17 @@ TEST(WorkgroupOrder, EachThreadsBlockReachesBothHalvesOfTheTile) {
     for (const auto& [width, height] : {std::pair{640, 480}, {320, 240}, {4096, 8}, {40, 24}}) {
         const glm::uvec2 groups = vulkan::workgroupsOf(unsigned(width), unsigned(height));
         const unsigned axis = groups.y > 1 ? 1 : 0;  // rows, or the one row's columns
+        const unsigned scattered = vulkan::workgroupStrides(width, height, true);
         bool near = false, far = false;
-        for (const glm::uvec2 drawn : firstThreadsWorkgroups(groups, vulkan::workgroupStrides(width, height, true))) {
+        for (const glm::uvec2 drawn : firstThreadsWorkgroups(groups, scattered)) {
             near = near || drawn[axis] < groups[axis] / 2;
             far = far || drawn[axis] >= groups[axis] / 2;
         }
         EXPECT_TRUE(near && far) << width << " x " << height;
         // In order, the first thread draws only the first half.
+        const unsigned inOrder = vulkan::workgroupStrides(width, height, false);
         far = false;
-        for (const glm::uvec2 drawn : firstThreadsWorkgroups(groups, vulkan::workgroupStrides(width, height, false)))
+        for (const glm::uvec2 drawn : firstThreadsWorkgroups(groups, inOrder))
             far = far || drawn[axis] >= (groups[axis] + 1) / 2;
         EXPECT_FALSE(far) << width << " x " << height;
     }
