@@ -151,35 +151,19 @@ void adaptiveCell(uint f, out uint n, out uint k) {
     }
 }
 
-// The next cell of this invocation's samples, in the host's order, or false when they are
-// done. RT_SAMPLE_GRID: the gridSize x gridSize grid's cells from cell firstCell, row by row.
-// RT_SAMPLE_ADAPTIVE: a refined pixel's levels (host/render/supersampling.h's adaptiveLevels)
-// from sample firstCell: the centre, the rest of the 3 x 3 grid, then, where those nine
-// disagree, the rest of the 9 x 9 grid (every cell but the 3 x 3 cells' centres). `n` and `k`
-// are the grid being walked and the index of its next cell; `s` the samples so far. The caller
-// stops after cellCount samples (a chunk the loop budget allows).
-bool nextCell(SAMPLE_SUM_T s, inout uint n, inout uint k, out uvec2 cell) {
-    const bool adaptive = hasFlag(RT_SAMPLE_ADAPTIVE);
-    while (spend()) {
-        if (k == n * n) {
-            if (!adaptive || n == 9u || (n == 3u && samplesAgree(s))) return false;
-            n *= 3u;
-            k = 0u;
-        }
-        cell = uvec2(k % n, k / n);
-        ++k;
-        if (!adaptive || n == 1u || cell.x % 3u != 1u || cell.y % 3u != 1u) return true;
-    }
-    return false;
-}
-
 // RT_SAMPLE_LOOP: the item's samples (RT_SAMPLE_GRID or RT_SAMPLE_ADAPTIVE) in this one
 // invocation, summed as one dispatch a sample sums them; where the host chose it
 // (GpuRenderJob::sampleDispatch). A chunk after the first goes on from the item's sum, and one
-// before the last leaves its sum there (RT_SAMPLE_FIRST, RT_SAMPLE_LAST); a chunk of the 9 x 9
-// level traces nothing where the first nine samples agree (adding samples only widens their
-// spread, so the sum's spread says what it said at nine). `traced`: the samples this
-// invocation traced.
+// before the last leaves its sum there (RT_SAMPLE_FIRST, RT_SAMPLE_LAST). The chunk is samples
+// firstCell to firstCell + cellCount - 1 in the host's order: RT_SAMPLE_GRID's the gridSize x
+// gridSize grid's cells, row by row; RT_SAMPLE_ADAPTIVE's a refined pixel's levels
+// (host/render/supersampling.h's adaptiveLevels, adaptiveCell above): the centre, the rest of
+// the 3 x 3 grid, then, where those nine disagree, the rest of the 9 x 9 grid. A chunk of the
+// 9 x 9 level traces nothing where the first nine samples agree (adding samples only widens
+// their spread, so the sum's spread says what it said at nine). One counted loop over the
+// samples, each cell worked out of its index: lavapipe 22.3 runs every branch of a loop's body,
+// and a walk that stepped from cell to cell, skipping the 3 x 3 cells' centres, cost a tenth of
+// a 16-spp trace. `traced`: the samples this invocation traced.
 void traceSamples(uint item, uvec2 pixel, out uint traced) {
     const bool adaptive = hasFlag(RT_SAMPLE_ADAPTIVE);
     SAMPLE_SUM_T s;
@@ -187,13 +171,15 @@ void traceSamples(uint item, uvec2 pixel, out uint traced) {
     s.samples = s.flags = 0u;
     if (!hasFlag(RT_SAMPLE_FIRST)) s = loadSum(item);
     const uint before = s.samples;
-    uint n = push.gridSize, k = push.firstCell;
-    if (adaptive) adaptiveCell(push.firstCell, n, k);
+    const uint total = adaptive ? 81u : push.gridSize * push.gridSize;  // 81: 1 + 8 + 72
+    const uint end = min(push.firstCell + push.cellCount, total);
     const bool settledAlready = adaptive && push.firstCell >= 9u && samplesAgree(s);
-    uvec2 cell;
-    while (!settledAlready && s.samples - before < push.cellCount && nextCell(s, n, k, cell)) {
+    for (uint f = settledAlready ? end : push.firstCell; spend() && f < end; ++f) {
+        if (adaptive && f == 9u && samplesAgree(s)) break;  // the first nine agree
+        uint n = push.gridSize, k = f;
+        if (adaptive) adaptiveCell(f, n, k);
         uint flags;
-        const VEC3 colour = traceSample(samplePosition(pixel, cell.x, cell.y, n), flags);
+        const VEC3 colour = traceSample(samplePosition(pixel, k % n, k / n, n), flags);
         addTo(s, colour, flags, s.samples == 0u);
     }
     if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;

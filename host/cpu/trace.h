@@ -3,7 +3,7 @@
 // is built once per method, and its traceSample() is that method; here samplePixel() takes the
 // method's traceSample as an argument (host/cpu/trace_pixel.cpp gives one per variant). The
 // host's loop of dispatches, sample after sample in the order of host/render/supersampling.h,
-// and the kernel's own sample loop where it has one (traceSamples and nextCell), are
+// and the kernel's own sample loop where it has one (traceSamples), are
 // samplePixel()'s loop, so every sum rounds as the kernel's does. traceRun() is a row of
 // invocations: a run of pixels, each as one invocation packs it.
 #pragma once

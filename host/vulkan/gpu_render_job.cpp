@@ -204,7 +204,7 @@ private:
     // (without a tree: one "leaf" of every sphere). A bounce is one closest-hit query, a shadow
     // query a light, the light loop and settled()'s three channels; seed follows at most 10
     // bounces (the tutorial's), the reference kernels at most bouncesToSettle's (at most
-    // maxBounces). nextCell adds one a sample.
+    // maxBounces). traceSamples' loop adds one a sample.
     template <class Row>
     std::uint64_t loopIterationsPerSample() const {
         const auto& buffers = job_.prepared.buffers<Row::variant>();
