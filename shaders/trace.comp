@@ -162,8 +162,8 @@ void adaptiveCell(uint f, out uint n, out uint k) {
 // 9 x 9 level traces nothing where the first nine samples agree (adding samples only widens
 // their spread, so the sum's spread says what it said at nine). One counted loop over the
 // samples, each cell worked out of its index: lavapipe 22.3 runs every branch of a loop's body,
-// and a walk that stepped from cell to cell, skipping the 3 x 3 cells' centres, cost a tenth of
-// a 16-spp trace. `traced`: the samples this invocation traced.
+// and a walk that stepped from cell to cell, skipping the 3 x 3 cells' centres, cost up to a
+// tenth of a 16-spp trace there. `traced`: the samples this invocation traced.
 void traceSamples(uint item, uvec2 pixel, out uint traced) {
     const bool adaptive = hasFlag(RT_SAMPLE_ADAPTIVE);
     SAMPLE_SUM_T s;
