@@ -51,6 +51,9 @@ RT_SHARED uvec2 scatteredWorkgroup(uvec2 workgroup, uvec2 groups, uint strides) 
                  workgroup.y * (strides >> 16) % groups.y);
 }
 
+// The strides as scatteredWorkgroup takes them (each below 2^16): x's low, y's high.
+RT_SHARED uint packStrides(uvec2 strides) { return strides.x | (strides.y << 16u); }
+
 // The scene reaches the kernel through uniform texel buffers, whose texels hold the structs
 // below byte for byte (RGBA32F for float data, RGBA32UI for double): lavapipe reads a texel
 // buffer about 8 times faster than a storage buffer in a loop (docs/performance.md).

@@ -32,11 +32,11 @@ inline std::uint32_t scatterStride(std::uint32_t n) {
     return stride;
 }
 
-// The strides for a tile of width x height pixels, packed as scatteredWorkgroup takes them.
+// The strides for a tile of width x height pixels, packed (packStrides).
 inline std::uint32_t workgroupStrides(int width, int height, bool scatter) {
-    if (!scatter) return 1u | 1u << 16;
+    if (!scatter) return gpu::packStrides({1, 1});
     const glm::uvec2 groups = workgroupsOf(std::uint32_t(width), std::uint32_t(height));
-    return scatterStride(groups.x) | scatterStride(groups.y) << 16;
+    return gpu::packStrides({scatterStride(groups.x), scatterStride(groups.y)});
 }
 
 }  // namespace rt::vulkan
