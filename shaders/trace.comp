@@ -62,20 +62,24 @@ void countSamples(uint samples) {
     if (before + rays < before) atomicAdd(counters.primaryRaysHigh, 1u);
 }
 
-// Adds one sample to a running sum, in the order of the CPU's loop (host/cpu/sampling.h).
+// Adds one sample to a running sum, in the order of the CPU's loop (host/cpu/trace.h). The
+// spread (low, high) only where the samples are asked whether they agree (SAMPLE_SPREAD:
+// adaptive sampling's kernel; a fixed grid's folds it away).
 void addTo(inout SAMPLE_SUM_T s, VEC3 colour, uint flags, bool first) {
     if (first) {
         s.sum = colour;
         s.samples = 1u;
         s.flags = flags;
-        s.low = s.high = sampleSteps(colour);
+        if (SAMPLE_SPREAD) s.low = s.high = sampleSteps(colour);
     } else {
         precise VEC3 sum = s.sum + colour;
         s.sum = sum;
         s.samples += 1u;
         s.flags |= flags;
-        s.low = min(s.low, sampleSteps(colour));
-        s.high = max(s.high, sampleSteps(colour));
+        if (SAMPLE_SPREAD) {
+            s.low = min(s.low, sampleSteps(colour));
+            s.high = max(s.high, sampleSteps(colour));
+        }
     }
 }
 
@@ -165,7 +169,9 @@ void adaptiveCell(uint f, out uint n, out uint k) {
 // and a walk that stepped from cell to cell, skipping the 3 x 3 cells' centres, cost up to a
 // tenth of a 16-spp trace there. `traced`: the samples this invocation traced.
 void traceSamples(uint item, uvec2 pixel, out uint traced) {
-    const bool adaptive = hasFlag(RT_SAMPLE_ADAPTIVE);
+    // Only adaptive sampling's kernel keeps the spread: in a fixed grid's the constant folds
+    // the adaptive code out of the loop (lavapipe 22.3 would run it masked).
+    const bool adaptive = SAMPLE_SPREAD && hasFlag(RT_SAMPLE_ADAPTIVE);
     SAMPLE_SUM_T s;
     s.sum = s.low = s.high = VEC3(0);
     s.samples = s.flags = 0u;

@@ -53,20 +53,24 @@ bool samplesAgree(const SampleSum<Real>& s, float threshold) {
     return spread.r <= t && spread.g <= t && spread.b <= t;
 }
 
-// The kernel's first sample is RT_SAMPLE_FIRST's dispatch; here the sum's first.
+// The kernel's first sample is RT_SAMPLE_FIRST's dispatch; here the sum's first. The spread
+// (low, high) only where the samples are asked whether they agree (`spread`: the kernel's
+// SAMPLE_SPREAD, adaptive sampling's levels).
 template <class Real>
-void addSample(SampleSum<Real>& s, glm::vec<3, Real> colour, unsigned flags) {
+void addSample(SampleSum<Real>& s, glm::vec<3, Real> colour, unsigned flags, bool spread) {
     if (s.samples == 0) {
         s.sum = colour;
         s.samples = 1;
         s.flags = flags;
-        s.low = s.high = sampleSteps(colour);
+        if (spread) s.low = s.high = sampleSteps(colour);
     } else {
         s.sum = s.sum + colour;
         s.samples += 1;
         s.flags |= flags;
-        s.low = glm::min(s.low, sampleSteps(colour));
-        s.high = glm::max(s.high, sampleSteps(colour));
+        if (spread) {
+            s.low = glm::min(s.low, sampleSteps(colour));
+            s.high = glm::max(s.high, sampleSteps(colour));
+        }
     }
 }
 
@@ -82,12 +86,13 @@ template <class Real, class TraceSample>
 SampleSum<Real> samplePixel(const TraceSample& traceSample, glm::uvec2 pixel,
                             const SampleLevels& levels, float threshold) {
     SampleSum<Real> s;
+    const bool spread = levels.size() > 1;  // only a later level asks whether they agree
     for (std::size_t level = 0; level < levels.size(); ++level) {
         if (level > 0 && level + 1 == levels.size() && samplesAgree(s, threshold)) break;
         for (const SampleCell& cell : levels[level]) {
             unsigned flags = 0;
             const glm::vec<3, Real> colour = traceSample(samplePosition(pixel, cell), flags);
-            addSample(s, colour, flags);
+            addSample(s, colour, flags, spread);
         }
     }
     return s;
