@@ -68,6 +68,7 @@ RT_SHARED uint packStrides(uvec2 strides) { return strides.x | (strides.y << 16u
 #define RT_BINDING_SUMS 7
 #define RT_BINDING_CELLS 8       // primary rays' candidate lists, when the scene has them
 #define RT_BINDING_EXACT_SPHERES 9  // robust: its spheres in double, for primary rays
+#define RT_BINDING_UNSETTLED 10  // RT_SAMPLE_SETTLE's items that go on: a count, then the items
 #define RT_BINDING_PROBE_COUNTS 0  // shaders/probe_loop_limit.comp: its one buffer
 
 // Specialisation constants: the counts are constants of the compiled kernel, so its loops have
@@ -133,6 +134,9 @@ RT_SHARED float lightReach(float distance, float margin) {
                                 // (or in chunks, as RT_SAMPLE_GRID)
 #define RT_TRACE_UNTIL_UNCERTAIN 128u  // the plan traces an uncertain pixel again (method auto):
                                        // its float colour is not kept, so a trace ends at its doubt
+#define RT_SAMPLE_SETTLE 256u  // RT_SAMPLE_ADAPTIVE's first nine samples end here: an item whose
+                               // samples agree writes its average, the others join the unsettled list
+#define RT_SAMPLE_UNSETTLED_LIST 512u  // with RT_SAMPLE_LIST: items are the unsettled list's
 
 // Flags a kernel may leave in the alpha byte of a pixel (opaque pixels have none).
 #define RT_FLAG_UNCERTAIN 1u  // float may be wrong here by more than a step: trace in double

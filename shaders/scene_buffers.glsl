@@ -26,6 +26,10 @@ layout(std430, binding = RT_BINDING_PIXELS) writeonly buffer Pixels { uint pixel
 layout(std430, binding = RT_BINDING_PIXEL_LIST) readonly buffer PixelList { uint pixelList[]; };
 layout(std430, binding = RT_BINDING_COUNTERS) buffer Counters { GpuCounters counters; };
 layout(std430, binding = RT_BINDING_SUMS) buffer Sums { SAMPLE_SUM_T sums[]; };
+layout(std430, binding = RT_BINDING_UNSETTLED) buffer Unsettled {
+    uint unsettledCount;  // the host sets it to 0 before a list's first dispatch
+    uint unsettledItems[];
+};
 layout(push_constant) uniform Push { PushConstants push; };
 layout(binding = RT_BINDING_NODES) uniform textureBuffer nodeTexels;
 layout(binding = RT_BINDING_CELLS) uniform textureBuffer cellTexels;

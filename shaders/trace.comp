@@ -155,19 +155,25 @@ void adaptiveCell(uint f, out uint n, out uint k) {
     }
 }
 
+// The items RT_SAMPLE_SETTLE leaves unsettled, gathered at the front of the unsettled list, so
+// that the 9 x 9 level's dispatches give every lane a pixel that traces all 72 of its samples:
+// in a subgroup of listed pixels, nearly always one disagrees, and the others waited on it
+// masked. The order they land in varies; each item's sum does not.
+void appendUnsettled(uint item) { unsettledItems[atomicAdd(unsettledCount, 1u)] = item; }
+
 // RT_SAMPLE_LOOP: the item's samples (RT_SAMPLE_GRID or RT_SAMPLE_ADAPTIVE) in this one
 // invocation, summed as one dispatch a sample sums them; where the host chose it
 // (GpuRenderJob::sampleDispatch). A chunk after the first goes on from the item's sum, and one
 // before the last leaves its sum there (RT_SAMPLE_FIRST, RT_SAMPLE_LAST). The chunk is samples
 // firstCell to firstCell + cellCount - 1 in the host's order: RT_SAMPLE_GRID's the gridSize x
 // gridSize grid's cells, row by row; RT_SAMPLE_ADAPTIVE's a refined pixel's levels
-// (host/render/supersampling.h's adaptiveLevels, adaptiveCell above): the centre, the rest of
-// the 3 x 3 grid, then, where those nine disagree, the rest of the 9 x 9 grid. A chunk of the
-// 9 x 9 level traces nothing where the first nine samples agree (adding samples only widens
-// their spread, so the sum's spread says what it said at nine). One counted loop over the
-// samples, each cell worked out of its index: lavapipe 22.3 runs every branch of a loop's body,
-// and a walk that stepped from cell to cell, skipping the 3 x 3 cells' centres, cost up to a
-// tenth of a 16-spp trace there. `traced`: the samples this invocation traced.
+// (host/render/supersampling.h's adaptiveLevels, adaptiveCell above): the centre and the rest
+// of the 3 x 3 grid, whose chunk ends with RT_SAMPLE_SETTLE, then, for the unsettled list's
+// items only (RT_SAMPLE_UNSETTLED_LIST: those nine disagree), the rest of the 9 x 9 grid. One
+// counted loop over the samples, each cell worked out of its index: lavapipe 22.3 runs every
+// branch of a loop's body, and a walk that stepped from cell to cell, skipping the 3 x 3
+// cells' centres, cost up to a tenth of a 16-spp trace there. `traced`: the samples this
+// invocation traced.
 void traceSamples(uint item, uvec2 pixel, out uint traced) {
     // Only adaptive sampling's kernel keeps the spread: in a fixed grid's the constant folds
     // the adaptive code out of the loop (lavapipe 22.3 would run it masked).
@@ -179,9 +185,7 @@ void traceSamples(uint item, uvec2 pixel, out uint traced) {
     const uint before = s.samples;
     const uint total = adaptive ? 81u : push.gridSize * push.gridSize;  // 81: 1 + 8 + 72
     const uint end = min(push.firstCell + push.cellCount, total);
-    const bool settledAlready = adaptive && push.firstCell >= 9u && samplesAgree(s);
-    for (uint f = settledAlready ? end : push.firstCell; spend() && f < end; ++f) {
-        if (adaptive && f == 9u && samplesAgree(s)) break;  // the first nine agree
+    for (uint f = push.firstCell; spend() && f < end; ++f) {
         uint n = push.gridSize, k = f;
         if (adaptive) adaptiveCell(f, n, k);
         uint flags;
@@ -190,10 +194,13 @@ void traceSamples(uint item, uvec2 pixel, out uint traced) {
     }
     if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;
     traced = s.samples - before;
-    if (hasFlag(RT_SAMPLE_LAST))
+    const bool settled = adaptive && hasFlag(RT_SAMPLE_SETTLE) && samplesAgree(s);
+    if (hasFlag(RT_SAMPLE_LAST) || settled) {
         pixels[item] = averagePixel(s);
-    else
+    } else {
         storeSum(item, s);
+        if (adaptive && hasFlag(RT_SAMPLE_SETTLE)) appendUnsettled(item);
+    }
 }
 #endif
 
@@ -217,8 +224,14 @@ void main() {
 void main() {
     const uvec2 id = tilePosition();
     if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
-    const uint item = id.y * push.tileWidth + id.x;
+    uint item = id.y * push.tileWidth + id.x;
     uvec2 pixel = uvec2(push.tileOriginX, push.tileOriginY) + id;
+#if defined(RT_SAMPLE_LOOP)
+    if (hasFlag(RT_SAMPLE_UNSETTLED_LIST)) {
+        if (item >= unsettledCount) return;  // the list holds fewer
+        item = unsettledItems[item];
+    }
+#endif
     if (hasFlag(RT_SAMPLE_LIST)) {
         // The list is laid out as a tile; entries past its end hold RT_NO_PIXEL.
         const uint packed = pixelList[item];

@@ -9,7 +9,7 @@ vk::raii::DescriptorPool DeviceScene::createPool(const Context& context) {
     const std::array sizes{vk::DescriptorPoolSize{.type = vk::DescriptorType::eUniformTexelBuffer,
                                                   .descriptorCount = 6},
                            vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer,
-                                                  .descriptorCount = 4}};
+                                                  .descriptorCount = 5}};
     return vk::raii::DescriptorPool(
         context.device, vk::DescriptorPoolCreateInfo{
                             // vk::raii frees its set, which the pool must allow.
@@ -42,7 +42,8 @@ void DeviceScene::bind(const Context& context) {
     const std::array storage{std::pair{RT_BINDING_PIXELS, &pixels},
                              std::pair{RT_BINDING_PIXEL_LIST, &pixelList},
                              std::pair{RT_BINDING_COUNTERS, &counters},
-                             std::pair{RT_BINDING_SUMS, &sums}};
+                             std::pair{RT_BINDING_SUMS, &sums},
+                             std::pair{RT_BINDING_UNSETTLED, &unsettled}};
     std::array<vk::BufferView, texels.size()> views;
     std::array<vk::DescriptorBufferInfo, storage.size()> infos;
     std::vector<vk::WriteDescriptorSet> writes;

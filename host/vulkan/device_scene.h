@@ -1,6 +1,6 @@
 // The scene's buffers on the device, what the kernel reads and writes as it samples (the
-// pixels, the pixel list, the ray counters, the samples' running sums), and the descriptor set
-// that binds them at shaders/layout.h's binding numbers.
+// pixels, the pixel list, the ray counters, the samples' running sums, the unsettled items),
+// and the descriptor set that binds them at shaders/layout.h's binding numbers.
 #pragma once
 
 #include "layout.h"
@@ -73,6 +73,7 @@ struct DeviceScene {
           counters(context, sizeof(gpu::GpuCounters), MemoryUse::readback),
           sums(context, sizeof(SampleSum<Real>) * vk::DeviceSize(sums ? items : 1),
                MemoryUse::upload),
+          unsettled(context, 4 * (1 + vk::DeviceSize(list && sums ? items : 0)), MemoryUse::upload),
           pool(createPool(context)),
           set(allocateSet(context, pool, pipeline)) {
         bind(context);
@@ -82,6 +83,7 @@ struct DeviceScene {
 
     const SceneTexels& texels;
     Buffer pixels, pixelList, counters, sums;
+    Buffer unsettled;  // adaptive sampling's refine pass: the items its 9 x 9 level traces
     vk::raii::DescriptorPool pool;
     vk::raii::DescriptorSet set;
 

@@ -239,10 +239,13 @@ private:
         const bool grid =
             levels.size() == 1 && levels.front() == gridSamples(int(levels.front().front().n));
         if ((adaptive || grid) && fit >= 2) {
-            // As many dispatches as the budget needs, their chunks as even as they can be.
-            const std::size_t dispatches = (samples + fit - 1) / fit;
-            const std::size_t chunk = (samples + dispatches - 1) / dispatches;
-            const bool sums = dispatches > 1;
+            // As many dispatches as the budget needs, their chunks as even as they can be:
+            // adaptive sampling's the 9 x 9 level's (its first nine samples in dispatches of
+            // their own, addSampleLoops), so it always keeps sums.
+            const std::size_t longest = adaptive ? levels.back().size() : samples;
+            const std::size_t dispatches = (longest + fit - 1) / fit;
+            const std::size_t chunk = (longest + dispatches - 1) / dispatches;
+            const bool sums = adaptive || dispatches > 1;
             return {adaptive ? RT_SAMPLE_ADAPTIVE : RT_SAMPLE_GRID, std::uint32_t(chunk), sums,
                     std::max(1, maxItems(sums) / int(chunk))};
         }
@@ -300,20 +303,31 @@ private:
 
     // The dispatches of a tile whose items trace their samples in the kernel's own loop
     // (how.inOne): the chunks in turn, the first starting each item's sum and the last writing
-    // its average (for adaptive sampling: whether or not its 9 x 9 level was traced).
+    // its average. Adaptive sampling's first nine samples end with RT_SAMPLE_SETTLE (an item
+    // whose samples agree is done); the 9 x 9 level's chunks then trace the items the kernel
+    // gathered as unsettled, and only those (RT_SAMPLE_UNSETTLED_LIST).
     template <class Row>
     void addSampleLoops(const TracePipeline& pipeline, DeviceScene& deviceScene, const Tile& tile,
                         const SampleLevels& levels, const SampleDispatch& how,
                         std::uint32_t listFlag) {
         const auto samples = std::uint32_t(samplesIn(levels));
+        const bool adaptive = how.inOne == RT_SAMPLE_ADAPTIVE;
+        const auto settle = adaptive ? samples - std::uint32_t(levels.back().size()) : samples;
+        if (adaptive) {
+            const std::uint32_t none = 0;  // no dispatch of this deviceScene is in flight
+            deviceScene.unsettled.upload(std::span(&none, 1));
+        }
         const SampleCell grid{0, 0, levels.back().front().n};
-        for (std::uint32_t first = 0; first < samples; first += how.chunk) {
-            const std::uint32_t count = std::min(how.chunk, samples - first);
-            const std::uint32_t sampleFlags = how.inOne | listFlag |
-                                              (first == 0 ? RT_SAMPLE_FIRST : 0u) |
-                                              (first + count == samples ? RT_SAMPLE_LAST : 0u);
+        for (std::uint32_t first = 0; first < samples;) {
+            const std::uint32_t count = std::min(how.chunk, (first < settle ? settle : samples) - first);
+            const std::uint32_t sampleFlags =
+                how.inOne | listFlag | (first == 0 ? RT_SAMPLE_FIRST : 0u) |
+                (first + count == samples ? RT_SAMPLE_LAST : 0u) |
+                (adaptive && first + count == settle ? RT_SAMPLE_SETTLE : 0u) |
+                (adaptive && first >= settle ? RT_SAMPLE_UNSETTLED_LIST : 0u);
             device_.batch.add(pipeline, deviceScene,
                               pushConstants<Row>(tile, grid, sampleFlags, first, count), report_);
+            first += count;
         }
     }
 

@@ -21,7 +21,8 @@ vk::raii::DescriptorSetLayout createSetLayout(const Context& context) {
                            std::pair{RT_BINDING_PIXELS, Type::eStorageBuffer},
                            std::pair{RT_BINDING_PIXEL_LIST, Type::eStorageBuffer},
                            std::pair{RT_BINDING_COUNTERS, Type::eStorageBuffer},
-                           std::pair{RT_BINDING_SUMS, Type::eStorageBuffer}};
+                           std::pair{RT_BINDING_SUMS, Type::eStorageBuffer},
+                           std::pair{RT_BINDING_UNSETTLED, Type::eStorageBuffer}};
     std::array<vk::DescriptorSetLayoutBinding, kinds.size()> bindings;
     for (std::size_t i = 0; i < bindings.size(); ++i)
         bindings[i] = vk::DescriptorSetLayoutBinding{.binding = std::uint32_t(kinds[i].first),
