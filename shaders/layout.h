@@ -54,6 +54,15 @@ RT_SHARED uvec2 scatteredWorkgroup(uvec2 workgroup, uvec2 groups, uint strides) 
 // The strides as scatteredWorkgroup takes them (each below 2^16): x's low, y's high.
 RT_SHARED uint packStrides(uvec2 strides) { return strides.x | (strides.y << 16u); }
 
+// The pixel list entry (RT_SAMPLE_LIST) invocation `invocation` of the workgroup that draws
+// `workgroup` (of `groups`) traces: a workgroup's invocations take a run of consecutive entries,
+// neighbours along the image's rows as the host lists them, so a subgroup's lanes trace alike
+// and every lane of a short list has an entry (host/vulkan/workgroup_order.h's workgroupsOf).
+RT_SHARED uint listEntryOf(uvec2 workgroup, uvec2 groups, uint invocation) {
+    return (workgroup.y * groups.x + workgroup.x) * (RT_WORKGROUP_SIZE_X * RT_WORKGROUP_SIZE_Y) +
+           invocation;
+}
+
 // The scene reaches the kernel through uniform texel buffers, whose texels hold the structs
 // below byte for byte (RGBA32F for float data, RGBA32UI for double): lavapipe reads a texel
 // buffer about 8 times faster than a storage buffer in a loop (docs/performance.md).
@@ -292,7 +301,8 @@ RT_STRUCT64(GpuSampleSumF64) {
 
 // Push constants: what changes between dispatches of one pipeline. A dispatch traces one
 // sample for each of its items: the pixels of a tile (the invocation at (i, j) draws pixel
-// tileOrigin + (i, j)) or, with RT_SAMPLE_LIST, pixel pixelList[j * tileWidth + i]. The sample
+// tileOrigin + (i, j)) or, with RT_SAMPLE_LIST, the pixels of the list's tileWidth x tileHeight
+// entries, 64 consecutive entries a workgroup (listEntryOf). The sample
 // is cell (sampleX, sampleY) of the gridSize x gridSize grid over the pixel
 // (host/render/supersampling.h). With RT_SAMPLE_GRID or RT_SAMPLE_ADAPTIVE an invocation loops
 // over several samples instead, where the host knows they fit the device's loop budget.

@@ -135,6 +135,15 @@ uvec2 tilePosition() {
     return workgroup * gl_WorkGroupSize.xy + tileCell(gl_LocalInvocationIndex);
 }
 
+// The list entry this invocation draws (layout.h's listEntryOf), its workgroup scattered as a
+// tile's are. Laid out as a tile, an 8 x 8 workgroup over a list of 4 rows left half its lanes
+// out, and took the rest from entries 4096 apart.
+uint listEntry() {
+    const uvec2 workgroup =
+        scatteredWorkgroup(gl_WorkGroupID.xy, gl_NumWorkGroups.xy, push.workgroupStrides);
+    return listEntryOf(workgroup, gl_NumWorkGroups.xy, gl_LocalInvocationIndex);
+}
+
 #if defined(RT_SAMPLE_LOOP)
 // Where sample f of a refined pixel's adaptive levels lies (host/render/supersampling.h's
 // adaptiveLevels): the grid `n` and the index `k` of its cell, row by row. Sample 0 is the
@@ -222,21 +231,27 @@ void main() {
 }
 #else
 void main() {
-    const uvec2 id = tilePosition();
-    if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
-    uint item = id.y * push.tileWidth + id.x;
-    uvec2 pixel = uvec2(push.tileOriginX, push.tileOriginY) + id;
-#if defined(RT_SAMPLE_LOOP)
-    if (hasFlag(RT_SAMPLE_UNSETTLED_LIST)) {
-        if (item >= unsettledCount) return;  // the list holds fewer
-        item = unsettledItems[item];
-    }
-#endif
+    uint item;
+    uvec2 pixel;
     if (hasFlag(RT_SAMPLE_LIST)) {
-        // The list is laid out as a tile; entries past its end hold RT_NO_PIXEL.
+        // The dispatch covers the list's tileWidth x tileHeight entries; those past its end
+        // hold RT_NO_PIXEL.
+        item = listEntry();
+        if (item >= push.tileWidth * push.tileHeight) return;
+#if defined(RT_SAMPLE_LOOP)
+        if (hasFlag(RT_SAMPLE_UNSETTLED_LIST)) {
+            if (item >= unsettledCount) return;  // the list holds fewer
+            item = unsettledItems[item];
+        }
+#endif
         const uint packed = pixelList[item];
         if (packed == RT_NO_PIXEL) return;
         pixel = unpackPosition(packed);
+    } else {
+        const uvec2 id = tilePosition();
+        if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
+        item = id.y * push.tileWidth + id.x;
+        pixel = uvec2(push.tileOriginX, push.tileOriginY) + id;
     }
     if (hasFlag(RT_SAMPLE_RESOLVE)) {
         pixels[item] = averagePixel(sums[item]);

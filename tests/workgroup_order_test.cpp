@@ -52,9 +52,9 @@ std::vector<glm::uvec2> firstThreadsWorkgroups(glm::uvec2 groups, unsigned strid
 TEST(WorkgroupOrder, ScatteredWorkgroupsArePermutations) {
     for (const auto& [width, height] :
          {std::pair{640, 480}, {320, 240}, {17, 9}, {8, 8}, {4096, 8}, {8, 4096}, {40, 24}}) {
-        const glm::uvec2 groups = vulkan::workgroupsOf(unsigned(width), unsigned(height));
+        const glm::uvec2 groups = vulkan::workgroupsOf(unsigned(width), unsigned(height), false);
         for (const bool scatter : {true, false}) {
-            const unsigned strides = vulkan::workgroupStrides(width, height, scatter);
+            const unsigned strides = vulkan::workgroupStrides(width, height, false, scatter);
             std::set<std::pair<unsigned, unsigned>> seen;
             for (unsigned y = 0; y < groups.y; ++y)
                 for (unsigned x = 0; x < groups.x; ++x) {
@@ -71,13 +71,42 @@ TEST(WorkgroupOrder, ScatteredWorkgroupsArePermutations) {
     }
 }
 
+// A pixel list's dispatch (RT_SAMPLE_LIST): each of its width x height entries drawn once, a
+// workgroup's 64 invocations on consecutive entries, and no workgroup without an entry. The
+// shapes are those renderList gives: one row of up to 4096 entries, or rows of 4096.
+TEST(WorkgroupOrder, ListEntriesAreEachDrawnOnceInRunsOfConsecutiveEntries) {
+    constexpr unsigned run = RT_WORKGROUP_SIZE_X * RT_WORKGROUP_SIZE_Y;
+    for (const auto& [width, height] :
+         {std::pair{1, 1}, {63, 1}, {64, 1}, {100, 1}, {4096, 1}, {4096, 4}, {4096, 37}}) {
+        const glm::uvec2 groups = vulkan::workgroupsOf(unsigned(width), unsigned(height), true);
+        const unsigned entries = unsigned(width * height);
+        EXPECT_EQ(groups.x * groups.y, (entries + run - 1) / run) << width << " x " << height;
+        for (const bool scatter : {true, false}) {
+            const unsigned strides = vulkan::workgroupStrides(width, height, true, scatter);
+            std::vector<int> drawn(entries, 0);
+            for (unsigned y = 0; y < groups.y; ++y)
+                for (unsigned x = 0; x < groups.x; ++x) {
+                    const glm::uvec2 workgroup = gpu::scatteredWorkgroup({x, y}, groups, strides);
+                    const unsigned first = gpu::listEntryOf(workgroup, groups, 0);
+                    for (unsigned invocation = 0; invocation < run; ++invocation) {
+                        const unsigned entry = gpu::listEntryOf(workgroup, groups, invocation);
+                        ASSERT_EQ(entry, first + invocation);
+                        if (entry < entries) ++drawn[entry];
+                    }
+                }
+            EXPECT_EQ(std::count(drawn.begin(), drawn.end(), 1), std::ptrdiff_t(entries))
+                << width << " x " << height;
+        }
+    }
+}
+
 // The point of the order: a thread's block of workgroups reaches both halves of the tile,
 // across its rows, or along its one row of workgroups.
 TEST(WorkgroupOrder, EachThreadsBlockReachesBothHalvesOfTheTile) {
     for (const auto& [width, height] : {std::pair{640, 480}, {320, 240}, {4096, 8}, {40, 24}}) {
-        const glm::uvec2 groups = vulkan::workgroupsOf(unsigned(width), unsigned(height));
+        const glm::uvec2 groups = vulkan::workgroupsOf(unsigned(width), unsigned(height), false);
         const unsigned axis = groups.y > 1 ? 1 : 0;  // rows, or the one row's columns
-        const unsigned scattered = vulkan::workgroupStrides(width, height, true);
+        const unsigned scattered = vulkan::workgroupStrides(width, height, false, true);
         bool near = false, far = false;
         for (const glm::uvec2 drawn : firstThreadsWorkgroups(groups, scattered)) {
             near = near || drawn[axis] < groups[axis] / 2;
@@ -85,7 +114,7 @@ TEST(WorkgroupOrder, EachThreadsBlockReachesBothHalvesOfTheTile) {
         }
         EXPECT_TRUE(near && far) << width << " x " << height;
         // In order, the first thread draws only the first half.
-        const unsigned inOrder = vulkan::workgroupStrides(width, height, false);
+        const unsigned inOrder = vulkan::workgroupStrides(width, height, false, false);
         far = false;
         for (const glm::uvec2 drawn : firstThreadsWorkgroups(groups, inOrder))
             far = far || drawn[axis] >= (groups[axis] + 1) / 2;

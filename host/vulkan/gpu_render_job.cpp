@@ -187,7 +187,9 @@ private:
             .gridSize = cell.n,
             .sampleFlags = sampleFlags,
             .threshold = sampling_.threshold,
-            .workgroupStrides = workgroupStrides(tile.width, tile.height, device_.quirks.hostCpu),
+            .workgroupStrides = workgroupStrides(tile.width, tile.height,
+                                                 (sampleFlags & RT_SAMPLE_LIST) != 0,
+                                                 device_.quirks.hostCpu),
             .firstCell = firstCell,
             .cellCount = cellCount,
         };

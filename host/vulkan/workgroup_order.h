@@ -16,8 +16,12 @@
 
 namespace rt::vulkan {
 
-// The workgroups of a dispatch of width x height invocations (one a pixel or list entry).
-inline glm::uvec2 workgroupsOf(std::uint32_t width, std::uint32_t height) {
+// The workgroups of a dispatch of width x height invocations (one a pixel or list entry): a
+// tile's 8 x 8 blocks of pixels, or, for a pixel list (`list`: RT_SAMPLE_LIST), a workgroup for
+// each run of 64 entries along each of its rows (layout.h's listEntryOf).
+inline glm::uvec2 workgroupsOf(std::uint32_t width, std::uint32_t height, bool list) {
+    constexpr std::uint32_t run = RT_WORKGROUP_SIZE_X * RT_WORKGROUP_SIZE_Y;
+    if (list) return {(width + run - 1) / run, height};
     return {(width + RT_WORKGROUP_SIZE_X - 1) / RT_WORKGROUP_SIZE_X,
             (height + RT_WORKGROUP_SIZE_Y - 1) / RT_WORKGROUP_SIZE_Y};
 }
@@ -32,10 +36,10 @@ inline std::uint32_t scatterStride(std::uint32_t n) {
     return stride;
 }
 
-// The strides for a tile of width x height pixels, packed (packStrides).
-inline std::uint32_t workgroupStrides(int width, int height, bool scatter) {
+// The strides for a tile of width x height pixels or list entries, packed (packStrides).
+inline std::uint32_t workgroupStrides(int width, int height, bool list, bool scatter) {
     if (!scatter) return gpu::packStrides({1, 1});
-    const glm::uvec2 groups = workgroupsOf(std::uint32_t(width), std::uint32_t(height));
+    const glm::uvec2 groups = workgroupsOf(std::uint32_t(width), std::uint32_t(height), list);
     return gpu::packStrides({scatterStride(groups.x), scatterStride(groups.y)});
 }
 
