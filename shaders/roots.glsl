@@ -59,7 +59,9 @@ bool sphereRoots(RayR ray, SPHERE_T s, out RootsR roots) {
     precise REAL offError = fError + abs(b) * ray.dirError + REAL(2) * u * (fSize + offAxis);
     roots.hit = offAxis <= s.radius;
     roots.grazing = abs(offAxis - s.radius) <= ERROR_MARGIN * (offError + u * s.radius);
-    if (!roots.hit && !roots.grazing) return false;  // a certain miss: nothing more to bound
+    // A certain miss: nothing more to bound. (The CPU twin asks a cheaper bound of it before the
+    // square root; here lavapipe 22.3 would run both sides of that branch.)
+    if (!roots.hit && !roots.grazing) return false;
     // The exact line, at any t the sphere spans (|t| <= |f| + r, and within the scene), is
     // within this of the float line; b and offAxis round by less than the last term.
     roots.extentError = ERROR_MARGIN * (fError + min(fSize + s.radius, REAL(push.sceneExtent)) *

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace rt {
 namespace {
@@ -251,6 +252,62 @@ TEST(Reference, TheSeriesStopsOnceNoFurtherBounceCanChangeAByte) {
     EXPECT_EQ(cpu::toByte(exact), 98);
     // Lit hits 8, 10 and 12 would have added 0.29 * (0.5^8 + 0.5^10 + 0.5^12) = 0.0015.
     EXPECT_NEAR(colour.r, 0.29 * (1 + 0.25 + 0.0625 + 0.015625), 1e-9);
+}
+
+// The kernel's certain-miss decision, as shaders/roots.glsl's sphereRoots makes it (the CPU twin
+// asks a cheaper bound first): true where the line meets or grazes the sphere.
+template <class Real, class R = cpu::Reference<Real>>
+bool kernelMeetsOrGrazes(const typename R::RayR& ray, const typename R::Sphere& s) {
+    const Real u = R::roundoff;
+    const auto f = ray.origin - s.center;
+    const Real b = R::dotR(f, ray.dir);
+    const auto l = f - b * ray.dir;
+    const Real offAxis = std::sqrt(R::dotR(l, l));
+    const Real fError = ray.originError + u * (R::sizeR(ray.origin) + R::sizeR(s.center));
+    const Real offError =
+        fError + std::abs(b) * ray.dirError + Real(2) * u * (R::sizeR(f) + offAxis);
+    return offAxis <= s.radius ||
+           std::abs(offAxis - s.radius) <= R::errorMargin * (offError + u * s.radius);
+}
+
+// Lines across a sphere's silhouette, within a few dozen grazing margins of it, near the origin
+// and 1e6 from it, with and without error in the ray: the twin's early certain miss agrees
+// with the kernel's decision on every one (a bound too tight would call grazing lines misses).
+template <class Real, class R = cpu::Reference<Real>>
+void expectTheEarlyMissAgreesWithTheKernel() {
+    using Vec3 = typename R::Vec3;
+    std::mt19937 random(12);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    int grazing = 0, misses = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const double far = i % 2 ? 1e6 : 10;
+        const glm::dvec3 origin(far * unit(random), far * unit(random), far * unit(random));
+        const glm::dvec3 dir = glm::normalize(glm::dvec3(unit(random), unit(random), unit(random)));
+        const glm::dvec3 across = glm::normalize(glm::cross(dir, glm::dvec3(unit(random), 1, 0)));
+        const double radius = std::exp2(12 * unit(random));
+        const double t = far * (2 + unit(random));
+        const Real dirError = (i / 2) % 3 == 0 ? Real(0) : Real(std::exp2(-30 + 10 * unit(random)));
+        const Real originError = (i / 6) % 2 == 0 ? Real(0) : Real(1e-7 * far);
+        const double margin = double(R::roundoff) * (3 * far + t + radius) + t * double(dirError) +
+                              double(originError);
+        const double offset = radius + 40 * margin * unit(random);
+        const glm::dvec3 centre = origin + t * dir + offset * across;
+        const typename R::RayR ray{Vec3(origin), Vec3(dir), originError, dirError};
+        const typename R::Sphere sphere{.center = Vec3(centre), .radius = Real(radius)};
+        typename R::RootsR roots;
+        const bool meets = R::sphereRoots(ray, sphere, roots);
+        ASSERT_EQ(meets, kernelMeetsOrGrazes<Real>(ray, sphere)) << "line " << i;
+        grazing += meets && !roots.hit;
+        misses += !meets;
+    }
+    // The lines straddle the margin: many graze, many miss.
+    EXPECT_GT(grazing, 1000);
+    EXPECT_GT(misses, 1000);
+}
+
+TEST(Reference, TheTwinsEarlyCertainMissRejectsOnlyWhatTheKernelDoes) {
+    expectTheEarlyMissAgreesWithTheKernel<float>();
+    expectTheEarlyMissAgreesWithTheKernel<double>();
 }
 
 }  // namespace

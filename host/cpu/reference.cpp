@@ -28,8 +28,26 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
     const Vec3 f = ray.origin - s.center;
     const Real b = dotR(f, ray.dir);
     const Vec3 l = f - b * ray.dir;
-    const Real offAxis = std::sqrt(dotR(l, l));
+    const Real offSquared = dotR(l, l);
     const Real fSize = sizeR(f);
+    // A certain miss asked first, without the square root and the error terms: the kernel's
+    // test below rejects whatever this one does (the same bytes), and only here does the
+    // early return pay (lavapipe 22.3 runs both sides of a branch: the kernel lost 8 to 14 %
+    // with it, docs/performance.md section 9). Why it is safe: with |b|, |l| and |f| at most
+    // fSize and sizeR(centre) at most sizeR(origin) + fSize, each to a few roundings,
+    // offError <= (originError + 2u sizeR(origin) + fSize (dirError + 5u)) (1 + 4u); so
+    // |l| > r + 4 (margin (that + u r) + u r) leaves |l| - r above the grazing margin
+    // below by more than every rounding of both tests.
+    const Real missBound =
+        errorMargin * (ray.originError + Real(2) * u * sizeR(ray.origin) +
+                       fSize * (ray.dirError + Real(5) * u) + u * s.radius) +
+        u * s.radius;
+    const Real beyond = s.radius + Real(4) * missBound;
+    if (offSquared > beyond * beyond) {
+        roots.hit = roots.grazing = false;
+        return false;
+    }
+    const Real offAxis = std::sqrt(offSquared);
     const Real fError = ray.originError + u * (sizeR(ray.origin) + sizeR(s.center));
     const Real offError = fError + std::abs(b) * ray.dirError + Real(2) * u * (fSize + offAxis);
     roots.hit = offAxis <= s.radius;
