@@ -144,7 +144,8 @@ RT_SHARED float lightReach(float distance, float margin) {
 #define RT_TRACE_UNTIL_UNCERTAIN 128u  // the plan traces an uncertain pixel again (method auto):
                                        // its float colour is not kept, so a trace ends at its doubt
 #define RT_SAMPLE_SETTLE 256u  // RT_SAMPLE_ADAPTIVE's first nine samples end here: an item whose
-                               // samples agree writes its average, the others join the unsettled list
+                               // samples agree writes its average, the others join the
+                               // unsettled list
 #define RT_SAMPLE_UNSETTLED_LIST 512u  // with RT_SAMPLE_LIST: items are the unsettled list's
 
 // Flags a kernel may leave in the alpha byte of a pixel (opaque pixels have none).

@@ -321,7 +321,8 @@ private:
         }
         const SampleCell grid{0, 0, levels.back().front().n};
         for (std::uint32_t first = 0; first < samples;) {
-            const std::uint32_t count = std::min(how.chunk, (first < settle ? settle : samples) - first);
+            const std::uint32_t stageEnd = first < settle ? settle : samples;
+            const std::uint32_t count = std::min(how.chunk, stageEnd - first);
             const std::uint32_t sampleFlags =
                 how.inOne | listFlag | (first == 0 ? RT_SAMPLE_FIRST : 0u) |
                 (first + count == samples ? RT_SAMPLE_LAST : 0u) |
