@@ -54,7 +54,7 @@ TEST(WorkgroupOrder, ScatteredWorkgroupsArePermutations) {
          {std::pair{640, 480}, {320, 240}, {17, 9}, {8, 8}, {4096, 8}, {8, 4096}, {40, 24}}) {
         const glm::uvec2 groups = vulkan::workgroupsOf(unsigned(width), unsigned(height), false);
         for (const bool scatter : {true, false}) {
-            const unsigned strides = vulkan::workgroupStrides(width, height, false, scatter);
+            const unsigned strides = vulkan::workgroupStrides(groups, scatter);
             std::set<std::pair<unsigned, unsigned>> seen;
             for (unsigned y = 0; y < groups.y; ++y)
                 for (unsigned x = 0; x < groups.x; ++x) {
@@ -82,7 +82,7 @@ TEST(WorkgroupOrder, ListEntriesAreEachDrawnOnceInRunsOfConsecutiveEntries) {
         const unsigned entries = unsigned(width * height);
         EXPECT_EQ(groups.x * groups.y, (entries + run - 1) / run) << width << " x " << height;
         for (const bool scatter : {true, false}) {
-            const unsigned strides = vulkan::workgroupStrides(width, height, true, scatter);
+            const unsigned strides = vulkan::workgroupStrides(groups, scatter);
             std::vector<int> drawn(entries, 0);
             for (unsigned y = 0; y < groups.y; ++y)
                 for (unsigned x = 0; x < groups.x; ++x) {
@@ -106,7 +106,7 @@ TEST(WorkgroupOrder, EachThreadsBlockReachesBothHalvesOfTheTile) {
     for (const auto& [width, height] : {std::pair{640, 480}, {320, 240}, {4096, 8}, {40, 24}}) {
         const glm::uvec2 groups = vulkan::workgroupsOf(unsigned(width), unsigned(height), false);
         const unsigned axis = groups.y > 1 ? 1 : 0;  // rows, or the one row's columns
-        const unsigned scattered = vulkan::workgroupStrides(width, height, false, true);
+        const unsigned scattered = vulkan::workgroupStrides(groups, true);
         bool near = false, far = false;
         for (const glm::uvec2 drawn : firstThreadsWorkgroups(groups, scattered)) {
             near = near || drawn[axis] < groups[axis] / 2;
@@ -114,7 +114,7 @@ TEST(WorkgroupOrder, EachThreadsBlockReachesBothHalvesOfTheTile) {
         }
         EXPECT_TRUE(near && far) << width << " x " << height;
         // In order, the first thread draws only the first half.
-        const unsigned inOrder = vulkan::workgroupStrides(width, height, false, false);
+        const unsigned inOrder = vulkan::workgroupStrides(groups, false);
         far = false;
         for (const glm::uvec2 drawn : firstThreadsWorkgroups(groups, inOrder))
             far = far || drawn[axis] >= (groups[axis] + 1) / 2;

@@ -55,8 +55,7 @@ void DispatchBatch::add(const TracePipeline& pipeline, DeviceScene& scene,
                                    vk::PipelineStageFlagBits::eComputeShader, {}, sumsReady, {}, {});
     commandBuffer_.pushConstants<gpu::PushConstants>(*pipeline.layout,
                                                      vk::ShaderStageFlagBits::eCompute, 0, push);
-    const glm::uvec2 groups =
-        workgroupsOf(push.tileWidth, push.tileHeight, (push.sampleFlags & RT_SAMPLE_LIST) != 0);
+    const glm::uvec2 groups = workgroupsOf(push);
     commandBuffer_.dispatch(groups.x, groups.y, 1);
     items_ += std::size_t(push.tileWidth) * push.tileHeight;
     if (items_ >= maxItems_) submit(report);

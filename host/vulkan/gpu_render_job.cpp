@@ -171,7 +171,7 @@ private:
         // The plan traces its first variant's uncertain pixels again: their traces may end there.
         const MethodPlan& plan = planOf(job_.prepared.method);
         if (plan.whereUncertain && plan.trace == Row::variant) sampleFlags |= RT_TRACE_UNTIL_UNCERTAIN;
-        return {
+        gpu::PushConstants push{
             .imageWidth = std::uint32_t(buffers.width),
             .imageHeight = std::uint32_t(buffers.height),
             .tileOriginX = std::uint32_t(tile.x),
@@ -187,12 +187,11 @@ private:
             .gridSize = cell.n,
             .sampleFlags = sampleFlags,
             .threshold = sampling_.threshold,
-            .workgroupStrides = workgroupStrides(tile.width, tile.height,
-                                                 (sampleFlags & RT_SAMPLE_LIST) != 0,
-                                                 device_.quirks.hostCpu),
             .firstCell = firstCell,
             .cellCount = cellCount,
         };
+        push.workgroupStrides = workgroupStrides(workgroupsOf(push), device_.quirks.hostCpu);
+        return push;
     }
 
     // The most items one dispatch draws: fewer where each keeps a running sum.

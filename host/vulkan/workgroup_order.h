@@ -26,6 +26,12 @@ inline glm::uvec2 workgroupsOf(std::uint32_t width, std::uint32_t height, bool l
             (height + RT_WORKGROUP_SIZE_Y - 1) / RT_WORKGROUP_SIZE_Y};
 }
 
+// The workgroups of the dispatch these push constants go with: the one count both the
+// dispatch and its strides (workgroupStrides) are made from.
+inline glm::uvec2 workgroupsOf(const gpu::PushConstants& push) {
+    return workgroupsOf(push.tileWidth, push.tileHeight, (push.sampleFlags & RT_SAMPLE_LIST) != 0);
+}
+
 // A stride that scatters n workgroups along one axis: coprime with n, so a permutation of
 // 0 ... n - 1, and below 2^16, as scatteredWorkgroup packs two (n itself is at most
 // maxComputeWorkGroupCount, 65 535 on lavapipe).
@@ -36,10 +42,9 @@ inline std::uint32_t scatterStride(std::uint32_t n) {
     return stride;
 }
 
-// The strides for a tile of width x height pixels or list entries, packed (packStrides).
-inline std::uint32_t workgroupStrides(int width, int height, bool list, bool scatter) {
+// The strides for a dispatch of `groups` workgroups, packed (packStrides).
+inline std::uint32_t workgroupStrides(glm::uvec2 groups, bool scatter) {
     if (!scatter) return gpu::packStrides({1, 1});
-    const glm::uvec2 groups = workgroupsOf(std::uint32_t(width), std::uint32_t(height), list);
     return gpu::packStrides({scatterStride(groups.x), scatterStride(groups.y)});
 }
 
