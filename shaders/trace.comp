@@ -126,22 +126,22 @@ uint averagePixel(SAMPLE_SUM_T s) {
     return packPixel(average, s.flags);
 }
 
-// The tile position this invocation draws: the workgroup layout.h's scatteredWorkgroup moves its
-// workgroup to, and within it the cell layout.h's tileCell gives, so that a subgroup's lanes
-// trace neighbours.
-uvec2 tilePosition() {
-    const uvec2 workgroup =
-        scatteredWorkgroup(gl_WorkGroupID.xy, gl_NumWorkGroups.xy, push.workgroupStrides);
-    return workgroup * gl_WorkGroupSize.xy + tileCell(gl_LocalInvocationIndex);
+// The workgroup this one draws in its stead: layout.h's scatteredWorkgroup, for tiles and lists.
+uvec2 drawnWorkgroup() {
+    return scatteredWorkgroup(gl_WorkGroupID.xy, gl_NumWorkGroups.xy, push.workgroupStrides);
 }
 
-// The list entry this invocation draws (layout.h's listEntryOf), its workgroup scattered as a
-// tile's are. Laid out as a tile, an 8 x 8 workgroup over a list of 4 rows left half its lanes
-// out, and took the rest from entries 4096 apart.
+// The tile position this invocation draws: its drawn workgroup, and within it the cell
+// layout.h's tileCell gives, so that a subgroup's lanes trace neighbours.
+uvec2 tilePosition() {
+    return drawnWorkgroup() * gl_WorkGroupSize.xy + tileCell(gl_LocalInvocationIndex);
+}
+
+// The list entry this invocation draws (layout.h's listEntryOf). Laid out as a tile, an 8 x 8
+// workgroup over a list of 4 rows left half its lanes out, and took the rest from entries 4096
+// apart.
 uint listEntry() {
-    const uvec2 workgroup =
-        scatteredWorkgroup(gl_WorkGroupID.xy, gl_NumWorkGroups.xy, push.workgroupStrides);
-    return listEntryOf(workgroup, gl_NumWorkGroups.xy, gl_LocalInvocationIndex);
+    return listEntryOf(drawnWorkgroup(), gl_NumWorkGroups.xy, gl_LocalInvocationIndex);
 }
 
 #if defined(RT_SAMPLE_LOOP)
@@ -203,12 +203,12 @@ void traceSamples(uint item, uvec2 pixel, out uint traced) {
     }
     if (outOfBudget()) s.flags |= RT_FLAG_LOOP_LIMIT;
     traced = s.samples - before;
-    const bool settled = adaptive && hasFlag(RT_SAMPLE_SETTLE) && samplesAgree(s);
-    if (hasFlag(RT_SAMPLE_LAST) || settled) {
+    const bool settling = adaptive && hasFlag(RT_SAMPLE_SETTLE);
+    if (hasFlag(RT_SAMPLE_LAST) || (settling && samplesAgree(s))) {
         pixels[item] = averagePixel(s);
     } else {
         storeSum(item, s);
-        if (adaptive && hasFlag(RT_SAMPLE_SETTLE)) appendUnsettled(item);
+        if (settling) appendUnsettled(item);
     }
 }
 #endif

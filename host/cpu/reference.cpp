@@ -30,6 +30,7 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
     const Vec3 l = f - b * ray.dir;
     const Real offSquared = dotR(l, l);
     const Real fSize = sizeR(f);
+    const Real originSize = sizeR(ray.origin);
     // A certain miss asked first, without the square root and the error terms: the kernel's
     // test below rejects whatever this one does (the same bytes), and only here does the
     // early return pay (lavapipe 22.3 runs both sides of a branch: the kernel lost 8 to 14 %
@@ -39,7 +40,7 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
     // |l| > r + 4 (margin (that + u r) + u r) leaves |l| - r above the grazing margin
     // below by more than every rounding of both tests.
     const Real missBound =
-        errorMargin * (ray.originError + Real(2) * u * sizeR(ray.origin) +
+        errorMargin * (ray.originError + Real(2) * u * originSize +
                        fSize * (ray.dirError + Real(5) * u) + u * s.radius) +
         u * s.radius;
     const Real beyond = s.radius + Real(4) * missBound;
@@ -48,7 +49,7 @@ bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& root
         return false;
     }
     const Real offAxis = std::sqrt(offSquared);
-    const Real fError = ray.originError + u * (sizeR(ray.origin) + sizeR(s.center));
+    const Real fError = ray.originError + u * (originSize + sizeR(s.center));
     const Real offError = fError + std::abs(b) * ray.dirError + Real(2) * u * (fSize + offAxis);
     roots.hit = offAxis <= s.radius;
     roots.grazing = std::abs(offAxis - s.radius) <= errorMargin * (offError + u * s.radius);
