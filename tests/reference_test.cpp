@@ -310,5 +310,42 @@ TEST(Reference, TheTwinsEarlyCertainMissRejectsOnlyWhatTheKernelDoes) {
     expectTheEarlyMissAgreesWithTheKernel<double>();
 }
 
+// The twin's background shortcut asks the early certain miss of a primary ray with its terms
+// worked out for (x, y, 0) along +z: the same answer as certainMiss on that ray, for pixels
+// near the origin and 1e6 from it, sample positions between pixels, centres in front of the
+// start plane and behind it, silhouettes within a few dozen margins either way.
+template <class Real, class R = cpu::Reference<Real>>
+void expectThePrimaryShortcutAgreesWithTheEarlyMiss() {
+    std::mt19937 random(13);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    int misses = 0, near = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const double far = i % 2 ? 1e6 : 2000;
+        const glm::vec2 position(float(far * unit(random)), float(far * unit(random)));
+        const double radius = std::exp2(12 * unit(random));
+        const double angle = 3.14159265358979 * unit(random);
+        const double margin = double(R::roundoff) * (3 * far + radius);
+        const double offset = radius + 40 * margin * unit(random);
+        const typename R::Sphere sphere{
+            .center = {Real(position.x + offset * std::cos(angle)),
+                       Real(position.y + offset * std::sin(angle)), Real(far * unit(random))},
+            .radius = Real(radius)};
+        const auto origin = R::primaryRay(position).origin;
+        const Real originSize = std::abs(origin.x) + std::abs(origin.y);
+        const bool miss = R::certainMiss(R::primaryRay(position), sphere);
+        ASSERT_EQ(R::primaryCertainMiss(origin, originSize, sphere), miss) << "ray " << i;
+        misses += miss;
+        near += !miss;
+    }
+    // The silhouettes straddle the bound: many miss, many do not.
+    EXPECT_GT(misses, 1000);
+    EXPECT_GT(near, 1000);
+}
+
+TEST(Reference, ThePrimaryRaysShortcutMissesWhatTheEarlyMissDoes) {
+    expectThePrimaryShortcutAgreesWithTheEarlyMiss<float>();
+    expectThePrimaryShortcutAgreesWithTheEarlyMiss<double>();
+}
+
 }  // namespace
 }  // namespace rt

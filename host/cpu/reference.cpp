@@ -3,6 +3,7 @@
 #include "cpu/primary_hit.h"
 #include "cpu/ray_count.h"
 #include "cpu/sampling.h"
+#include "scene/acceleration.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,33 +22,42 @@ auto Reference<Real>::sizeR(Vec3 v) -> Real {
     return std::abs(v.x) + std::abs(v.y) + std::abs(v.z);
 }
 
+// A certain miss asked before the square root and the error terms: the kernel's test in
+// sphereRoots rejects whatever this one does (the same bytes), and only here does the early
+// return pay (lavapipe 22.3 runs both sides of a branch: the kernel lost 8 to 14 % with it,
+// docs/performance.md section 9). Why it is safe: with |b|, |l| and |f| at most fSize and
+// sizeR(centre) at most sizeR(origin) + fSize, each to a few roundings,
+// offError <= (originError + 2u sizeR(origin) + fSize (dirError + 5u)) (1 + 4u); so
+// |l| > r + 4 (margin (that + u r) + u r) leaves |l| - r above the grazing margin
+// below by more than every rounding of both tests.
+template <class Real>
+bool Reference<Real>::certainMiss(const RayR& ray, const Sphere& s) {
+    const Real u = roundoff;
+    const Vec3 f = ray.origin - s.center;
+    const Real b = dotR(f, ray.dir);
+    const Vec3 l = f - b * ray.dir;
+    const Real missBound =
+        errorMargin * (ray.originError + Real(2) * u * sizeR(ray.origin) +
+                       sizeR(f) * (ray.dirError + Real(5) * u) + u * s.radius) +
+        u * s.radius;
+    const Real beyond = s.radius + Real(4) * missBound;
+    return dotR(l, l) > beyond * beyond;
+}
+
 template <class Real>
 bool Reference<Real>::sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots,
                                   Real sceneExtent) {
     const Real u = roundoff;
+    if (certainMiss(ray, s)) {
+        roots.hit = roots.grazing = false;
+        return false;
+    }
     const Vec3 f = ray.origin - s.center;
     const Real b = dotR(f, ray.dir);
     const Vec3 l = f - b * ray.dir;
     const Real offSquared = dotR(l, l);
     const Real fSize = sizeR(f);
     const Real originSize = sizeR(ray.origin);
-    // A certain miss asked first, without the square root and the error terms: the kernel's
-    // test below rejects whatever this one does (the same bytes), and only here does the
-    // early return pay (lavapipe 22.3 runs both sides of a branch: the kernel lost 8 to 14 %
-    // with it, docs/performance.md section 9). Why it is safe: with |b|, |l| and |f| at most
-    // fSize and sizeR(centre) at most sizeR(origin) + fSize, each to a few roundings,
-    // offError <= (originError + 2u sizeR(origin) + fSize (dirError + 5u)) (1 + 4u); so
-    // |l| > r + 4 (margin (that + u r) + u r) leaves |l| - r above the grazing margin
-    // below by more than every rounding of both tests.
-    const Real missBound =
-        errorMargin * (ray.originError + Real(2) * u * originSize +
-                       fSize * (ray.dirError + Real(5) * u) + u * s.radius) +
-        u * s.radius;
-    const Real beyond = s.radius + Real(4) * missBound;
-    if (offSquared > beyond * beyond) {
-        roots.hit = roots.grazing = false;
-        return false;
-    }
     const Real offAxis = std::sqrt(offSquared);
     const Real fError = ray.originError + u * (originSize + sizeR(s.center));
     const Real offError = fError + std::abs(b) * ray.dirError + Real(2) * u * (fSize + offAxis);
@@ -274,17 +284,63 @@ bool Reference<Real>::settled(Vec3 colour, Vec3 remaining) {
 }
 
 template <class Real>
+auto Reference<Real>::primaryRay(glm::vec2 position) -> RayR {
+    return RayR{Vec3(Real(position.x), Real(position.y), Real(0)), Vec3(Real(0), Real(0), Real(1)),
+                Real(0), Real(0)};
+}
+
+// certainMiss for primaryRay(position), its terms worked out for that ray: with d = (0, 0, 1)
+// and no error, f.d is f.z exactly (the other products are zeros), so l is (f.x, f.y, 0) up to
+// the signs of zeros and |l|^2 is f.x^2 + f.y^2; sizeR of the origin is |x| + |y|, and the zero
+// errors add nothing. The same roundings as certainMiss, in half the operations.
+template <class Real>
+bool Reference<Real>::primaryCertainMiss(Vec3 origin, Real originSize, const Sphere& s) {
+    const Real u = roundoff;
+    const Vec3 f = origin - s.center;
+    const Real missBound =
+        errorMargin * (Real(2) * u * originSize + sizeR(f) * (Real(5) * u) + u * s.radius) +
+        u * s.radius;
+    const Real beyond = s.radius + Real(4) * missBound;
+    return f.x * f.x + f.y * f.y > beyond * beyond;
+}
+
+template <class Real>
+bool Reference<Real>::primaryMissesAll(const Buffers& scene, glm::vec2 position) {
+    const Vec3 origin = primaryRay(position).origin;
+    const Real originSize = std::abs(origin.x) + std::abs(origin.y);
+    std::uint32_t entry = 0, end = 0;
+    if (scene.cellColumns != 0) {
+        cellList(scene, glm::vec3(origin), entry, end);
+        for (; entry < end; ++entry)
+            if (!primaryCertainMiss(origin, originSize, scene.spheres[scene.cells[entry].sphere]))
+                return false;
+        return true;
+    }
+    if (!scene.nodes.empty() || scene.spheres.size() >= bvhCrossover) return false;
+    for (const Sphere& s : scene.spheres)
+        if (!primaryCertainMiss(origin, originSize, s)) return false;
+    return true;
+}
+
+template <class Real>
 auto Reference<Real>::traceReference(const Buffers& scene, glm::vec2 position,
                                      bool untilUncertain, unsigned& flags) -> Vec3 {
     const Real u = roundoff;
     Vec3 colour(Real(0));
     Real coef = Real(1);
-    RayR ray{Vec3(Real(position.x), Real(position.y), Real(0)), Vec3(Real(0), Real(0), Real(1)),
-             Real(0), Real(0)};
+    RayR ray = primaryRay(position);
     int leaving = -1;
     bool leavingInside = false;
     bool uncertain = false;
     Real colourError = Real(0);
+    // The twin's shortcut for the background: a primary ray that certainly misses every sphere
+    // its walk could test (as sphereRoots asks it first) meets nothing, doubts nothing, and
+    // leaves the colour black without a flag, as the loop below would after its first query.
+    if (scene.maxBounces > 0 && primaryMissesAll(scene, position)) {
+        countRay();
+        flags = 0;
+        return colour;
+    }
     unsigned bounce;
     for (bounce = 0; bounce < scene.maxBounces; ++bounce) {
         HitR hit;

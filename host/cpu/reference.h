@@ -59,6 +59,9 @@ struct Reference {
     static Real dotR(Vec3 a, Vec3 b);
     static Vec3 normalizeR(Vec3 v);
     static Real sizeR(Vec3 v);
+    // The twin's own: a line the kernel's sphereRoots would certainly call a miss, asked
+    // without the square root (reference.cpp says why it is safe).
+    static bool certainMiss(const RayR& ray, const Sphere& s);
     // sceneExtent: the scene's (scene.sceneExtent); the shader reads it from its push constants.
     static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots,
                             Real sceneExtent = realMax);
@@ -79,6 +82,13 @@ struct Reference {
                             Real nError, int sphere, const Material& m, Real coef,
                             Real& colourError, bool& uncertain);
     static bool settled(Vec3 colour, Vec3 remaining);
+    // The ray from the start plane at `position`: (x, y, 0) along +z, exact.
+    static RayR primaryRay(glm::vec2 position);
+    // The twin's own: whether that ray is a certainMiss of every sphere its first query could
+    // test (of a scene without a tree, every one; with primary cells, its cell's). Asked only
+    // where that is a few spheres; false otherwise.
+    static bool primaryMissesAll(const Buffers& scene, glm::vec2 position);
+    static bool primaryCertainMiss(Vec3 origin, Real originSize, const Sphere& s);
     // Flattened: every call below inlines into the bounce loop, as traceSeed's do.
     // untilUncertain: the shader's RT_TRACE_UNTIL_UNCERTAIN.
     [[gnu::flatten]] static Vec3 traceReference(const Buffers& scene, glm::vec2 position,
