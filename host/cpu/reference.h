@@ -88,6 +88,7 @@ struct Reference {
     // test (of a scene without a tree, every one; with primary cells, its cell's). Asked only
     // where that is a few spheres; false otherwise.
     static bool primaryMissesAll(const Buffers& scene, glm::vec2 position);
+    // certainMiss of that ray, its terms worked out for it (originSize: |x| + |y|).
     static bool primaryCertainMiss(Vec3 origin, Real originSize, const Sphere& s);
     // Flattened: every call below inlines into the bounce loop, as traceSeed's do.
     // untilUncertain: the shader's RT_TRACE_UNTIL_UNCERTAIN.
