@@ -158,7 +158,8 @@ public:
     }
 
     // Every peer and method at 1 spp; with errors the reference peer's reference method first,
-    // which the others are measured against (numerically only: no converged image).
+    // which the others are measured against (numerically only: no converged image). `auto`
+    // renders in turn with `seed` on its own backend (issue 13's ratio, side by side).
     std::size_t addOneSample(const char* group, const std::string& name, Scene scene, bool errors) {
         const std::size_t index = addScene(name, std::move(scene));
         const Method reference = referenceMethod();
@@ -168,9 +169,11 @@ public:
                 add(group, index, peer, reference, {}, errors);
                 continue;
             }
-            for (const MethodInfo& method : allMethods())
-                if (!errors || peer != referencePeer || method.method != reference)
-                    add(group, index, peer, method.method, {}, errors);
+            for (const MethodInfo& method : allMethods()) {
+                if (errors && peer == referencePeer && method.method == reference) continue;
+                add(group, index, peer, method.method, {}, errors);
+                if (method.method == Method::automatic) plan_.cases.back().versus = peer;
+            }
         }
         return index;
     }

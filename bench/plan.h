@@ -41,9 +41,12 @@ struct BenchCase {
     bool errors = false;  // compared with the scene's references (the scaling cases are not)
     unsigned threads = 0;  // the CPU threads of this case alone; 0: the run's --threads
     // A peer rendered in turn with this case, render for render, so that their ratio is
-    // measured side by side (the one-thread cases against the tutorial: on a shared machine
-    // two cases seconds apart can see loads 1.5 times apart); empty: none.
+    // measured side by side (the one-thread cases against the tutorial, `auto` against `seed`
+    // on its own backend: on a shared machine two cases seconds apart can see loads 1.5 times
+    // apart); empty: none. It renders versusMethod at 1 spp (a peer of its own arithmetic
+    // ignores the method).
     std::string versus;
+    Method versusMethod = Method::seed;
 };
 
 // Runs after the warm-up: at least minRuns, then more while under minSeconds and maxRuns.

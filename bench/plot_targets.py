@@ -64,6 +64,23 @@ def ratio(a, b):
     return a / b if a is not None and b else None
 
 
+def auto_over_seed(found, scene, peer):
+    """auto ÷ seed on one backend: the auto case's own ratio where it rendered in turn with seed
+    there (versus_ratio, render for render), else (an older results file) the ratio of the two
+    cases' medians."""
+    r = found.get((scene, peer, "auto"))
+    if (r and r.get("versus_peer") == backend(peer) and r.get("versus_method") == "seed"
+            and r.get("versus_ratio")):
+        return r["versus_ratio"]
+    return ratio(ms(found, scene, peer, "auto"), ms(found, scene, peer, "seed"))
+
+
+def in_turn_with_seed(found):
+    """Whether every auto case of these rows rendered in turn with seed."""
+    autos = [r for (_, _, method), r in found.items() if method == "auto"]
+    return bool(autos) and all(r.get("versus_method") == "seed" and r.get("versus_ratio") for r in autos)
+
+
 def ratio_text(found):
     return "not measured" if found is None else f"{found[0]:.2f} ({found[1]})"
 
@@ -194,11 +211,14 @@ def target_beats_tutorial(rows):
 def target_auto_time(rows):
     found, pair = one_sample(rows), dense_pair(rows)
     scenes = scenes_of(rows, BENCHMARK_GROUPS + (STRESS_GROUP,))
-    versus_seed = worst((ratio(ms(found, s, p, "auto"), ms(found, s, p, "seed")), f"{s} {p}")
-                        for s in scenes for p in BACKENDS)
+    versus_seed = worst((auto_over_seed(found, s, p), f"{s} {p}") for s in scenes for p in BACKENDS)
     growth = worst((ratio(ms(found, pair[1], p, m), ms(found, pair[0], p, m)), f"{p} {m}")
                    for p in BACKENDS for m in ("auto", "robust")) if pair else None
-    figure = (f"auto ÷ seed: worst {ratio_text(versus_seed)}; "
+    within = sum(1 for s in scenes for p in BACKENDS
+                 if (value := auto_over_seed(found, s, p)) is not None and value <= 1.3)
+    measured = sum(1 for s in scenes for p in BACKENDS if auto_over_seed(found, s, p) is not None)
+    in_turn = " (rendered in turn)" if in_turn_with_seed(found) else ""
+    figure = (f"auto ÷ seed{in_turn}: worst {ratio_text(versus_seed)}, {within} of {measured} cases within 1.3; "
               f"{pair[1] if pair else '4096'} ÷ {pair[0] if pair else '512'}: worst {ratio_text(growth)}")
     if versus_seed is None or growth is None:
         return figure, "not measured"
@@ -289,6 +309,9 @@ def auto_table(rows):
              "| scene | peer | seed ms | robust ms | double ms | auto ms | auto ÷ seed | auto ÷ robust | "
              "traced in double % | auto's pixels > 1 step off double |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    if in_turn_with_seed(found):
+        lines[3:3] = ["auto ÷ seed: render for render, each auto render after a seed render on the "
+                      "same backend (the median of their ratios), not the ratio of the two medians.", ""]
     for scene in scenes_of(rows, BENCHMARK_GROUPS + (STRESS_GROUP,)):
         for peer in peers:
             times = [ms(found, scene, peer, m) for m in METHODS]
@@ -299,7 +322,8 @@ def auto_table(rows):
             retraced = auto.get("retraced_pixels")
             bad = auto["num_bad_fraction"]
             cells = [time_cell(t) for t in times]
-            cells += ["" if r is None else f"{r:.2f}" for r in (ratio(times[3], times[0]), ratio(times[3], times[1]))]
+            cells += ["" if r is None else f"{r:.2f}"
+                      for r in (auto_over_seed(found, scene, peer), ratio(times[3], times[1]))]
             cells += ["" if retraced is None else f"{100 * retraced / pixels:.2f}",
                       "" if bad is None else f"{round(bad * pixels)}"]
             lines.append(f"| {scene} | {peer} | " + " | ".join(cells) + " |")

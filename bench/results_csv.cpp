@@ -95,6 +95,11 @@ const std::vector<Column>& columns() {
         {"sphere_tests", [](const Row& r) { return r.m.sphereTests ? integer(r.m.sphereTests) : std::string(); }},
         {"rays_traced", [](const Row& r) { return r.m.raysTraced ? integer(r.m.raysTraced) : std::string(); }},
         {"versus_peer", [](const Row& r) { return r.m.what.versus; }},
+        {"versus_method", [](const Row& r) {
+             if (r.m.what.versus.empty()) return std::string();
+             return peerNamed(r.m.what.versus).ownArithmetic ? std::string("own")
+                                                              : std::string(methodInfo(r.m.what.versusMethod).name);
+         }},
         {"versus_ratio", [](const Row& r) { return r.m.what.versus.empty() ? std::string() : number(r.m.versusRatio); }},
         {"fma_per_s", [](const Row& r) { return number(r.run.fmaPerSecond); }},
         {"reference_spp", [](const Row& r) {

@@ -114,7 +114,12 @@ double Runner::estimateSeconds(const BenchCase& c) const {
     const RepeatRule& r = plan_.repeat;
     const double runs = std::clamp(std::ceil(r.minSeconds / std::max(once, 1e-9)), double(r.minRuns),
                                    double(std::max(r.minRuns, r.maxRuns)));
-    return warmUp + runs * once;
+    // The versus peer's render before each of the case's, where calibrate() timed its method.
+    double versusOnce = 0;
+    if (const auto found = peers_.find({c.versus, 0}); !c.versus.empty() && found != peers_.end() &&
+                                                      found->second.methods.contains(c.versusMethod))
+        versusOnce = onceSeconds({.group = c.group, .scene = c.scene, .peer = c.versus, .method = c.versusMethod});
+    return warmUp + runs * (once + versusOnce);
 }
 
 const Image* Runner::reference(std::size_t scene, const std::string& key) const {
@@ -134,7 +139,8 @@ Measurement Runner::run(const BenchCase& c) {
     // The versus peer renders before each of the case's renders, so that each pair sees the
     // same load; its own case (another row) keeps its repeats apart.
     Renderer* versus = c.versus.empty() ? nullptr : peer(c.versus).renderer.get();
-    if (versus) versus->render(scene, {});  // its caches warm as the case's are
+    const RenderChoice versusChoice{.method = c.versusMethod};
+    if (versus) versus->render(scene, versusChoice);  // its caches warm as the case's are
     std::vector<double> traces, walls, builds, ratios;
     RenderRecord last;
     double elapsed = 0;
@@ -142,7 +148,7 @@ Measurement Runner::run(const BenchCase& c) {
     while (int(traces.size()) < rule.minRuns ||
            (elapsed < rule.minSeconds && int(traces.size()) < rule.maxRuns)) {
         const Timer timer;
-        const double versusMs = versus ? versus->render(scene, {}).traceMs : 0;
+        const double versusMs = versus ? versus->render(scene, versusChoice).traceMs : 0;
         last = renderer.render(scene, choice);
         elapsed += timer.milliseconds() / 1000;
         traces.push_back(last.traceMs);

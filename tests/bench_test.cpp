@@ -66,7 +66,8 @@ TEST_F(Bench, WritesAWellFormedCsvWithEveryColumn) {
           "spheres", "lights", "peer", "device", "driver", "threads", "method", "accel", "reference_method",
           "spp", "threshold", "runs", "median_ms", "min_ms", "max_ms", "wall_median_ms", "build_ms", "setup_ms",
           "pipeline_ms", "first_dispatch_ms", "primary_rays", "rays_per_pixel", "refined_pixels",
-          "retraced_pixels", "sphere_tests", "rays_traced", "versus_peer", "versus_ratio", "fma_per_s",
+          "retraced_pixels", "sphere_tests", "rays_traced", "versus_peer", "versus_method", "versus_ratio",
+          "fma_per_s",
           "reference_spp", "num_bad_fraction", "num_max_step", "num_psnr_db", "bad_fraction",
           "max_step", "psnr_db"})
         EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
@@ -325,6 +326,14 @@ TEST(BenchPlan, TheTargetsPlanMeasuresWhatIssues12And13Name) {
             EXPECT_EQ(c.peer, "cpu");
             EXPECT_TRUE(c.method == Method::seed || c.method == Method::automatic);
         }
+        // auto's 1-spp cases render in turn with seed on their own backend (issue 13's ratio,
+        // side by side); the one-thread cases with the tutorial; no other case with anything.
+        const bool againstSeed = !alone && c.method == Method::automatic && c.sampling == Sampling{} &&
+                                 (c.peer == "gpu" || c.peer == "cpu");
+        EXPECT_EQ(c.versus, alone ? "tutorial" : againstSeed ? c.peer : "") << plan.scenes[c.scene].name;
+        if (againstSeed) {
+            EXPECT_EQ(c.versusMethod, Method::seed);
+        }
         // Errors against double on the stress scenes: their reference comes first.
         EXPECT_EQ(c.errors, c.group == bench::groupStress) << plan.scenes[c.scene].name;
         if (c.group == bench::groupStress && c.peer == "cpu" && c.method == bench::referenceMethod()) {
@@ -352,9 +361,14 @@ TEST(BenchInput, TheTargetsSmokePlanRecordsThreadsAndRetracedPixels) {
         if (row.at("peer") == "cpu") {
             EXPECT_EQ(number(row, "threads"), alone ? 1 : 2) << row.at("scene");
         }
-        // The one-thread cases render in turn with the tutorial, render for render.
-        EXPECT_EQ(row.at("versus_peer"), alone ? "tutorial" : "") << row.at("scene");
-        if (alone) {
+        // The one-thread cases render in turn with the tutorial, render for render; `auto`'s
+        // 1-spp cases with `seed` on their own backend.
+        const bool againstSeed = !alone && row.at("method") == "auto" && row.at("spp") == "1" &&
+                                 row.at("accel") == "auto" && row.at("peer") != "tutorial";
+        EXPECT_EQ(row.at("versus_peer"), alone ? "tutorial" : againstSeed ? row.at("peer") : "")
+            << row.at("scene") << " " << row.at("group") << " " << row.at("method");
+        EXPECT_EQ(row.at("versus_method"), alone ? "own" : againstSeed ? "seed" : "") << row.at("scene");
+        if (alone || againstSeed) {
             EXPECT_GT(number(row, "versus_ratio"), 0) << row.at("scene");
         } else {
             EXPECT_EQ(row.at("versus_ratio"), "") << row.at("scene");

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 namespace rt {
 namespace {
@@ -319,6 +320,73 @@ TEST(PlotTargets, TablesAutoAgainstSeedAndRobustOnEveryScene) {
          at = tables.find("| codermind | cpu |", at + 1))
         ++cpuRows;
     EXPECT_EQ(cpuRows, 1u);
+}
+
+// The fixture as a newer raytrace-bench writes it: each backend's auto case at 1 spp rendered
+// in turn with seed on that backend (versus_peer, versus_method, versus_ratio), its ratio
+// `factor` times the ratio of the two cases' medians, so that which one a table shows is plain.
+std::string autoInTurnWithSeed(const std::string& csv, double factor) {
+    const std::vector<CsvRow> rows = readRows(csv);
+    std::map<std::tuple<std::string, std::string, std::string>, double> seedMs;  // (group, scene, peer)
+    for (const CsvRow& r : rows)
+        if (r.at("method") == "seed" && r.at("spp") == "1" && r.at("accel") == "auto")
+            seedMs[{r.at("group"), r.at("scene"), r.at("peer")}] = std::stod(r.at("median_ms"));
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> header = test::splitCsvLine(line);
+    const auto at = std::find(header.begin(), header.end(), "versus_ratio");
+    const std::size_t ratioColumn = std::size_t(at - header.begin());
+    header.insert(at, "versus_method");
+    std::string out = test::joinCsvLine(header) + "\n";
+    for (CsvRow r : rows) {
+        const auto seed = seedMs.find({r.at("group"), r.at("scene"), r.at("peer")});
+        const bool paired = r.at("method") == "auto" && r.at("spp") == "1" && r.at("accel") == "auto" &&
+                            r.at("group") != "one-thread" && seed != seedMs.end();
+        r["versus_method"] = r.at("group") == "one-thread" ? "own" : "";
+        if (paired) {
+            r["versus_peer"] = r.at("peer");
+            r["versus_method"] = "seed";
+            r["versus_ratio"] = std::to_string(factor * std::stod(r.at("median_ms")) / seed->second);
+        }
+        std::vector<std::string> fields;
+        for (const std::string& name : header) fields.push_back(r[name]);
+        out += test::joinCsvLine(fields) + "\n";
+    }
+    EXPECT_LT(ratioColumn, header.size());
+    return out;
+}
+
+// Issue 13's auto ÷ seed, where the results file has it measured render for render: the
+// targets row and the auto table give that ratio, not the ratio of the two cases' medians.
+TEST(PlotTargets, TakesAutoOverSeedRenderedInTurnWhereTheFileHasIt) {
+    const test::TemporaryDirectory directory;
+    const auto paired = directory / "paired.csv";
+    test::writeText(paired, autoInTurnWithSeed(test::readText(targets), 1.5));
+    const auto result = test::runProgram(python, {plot, paired.string(), "--out", directory.path().string()});
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const std::string all = test::readText(directory / "tables.md");
+    const std::string autoTables = all.substr(all.find("### auto against seed and robust (1 spp)"));
+    EXPECT_NE(autoTables.find("auto ÷ seed: render for render"), std::string::npos) << autoTables;
+    double most = 0;
+    std::string where;
+    std::size_t checked = 0;
+    for (const CsvRow& r : readRows(test::readText(paired))) {
+        if (r.at("versus_method") != "seed") continue;
+        const double value = std::stod(r.at("versus_ratio"));
+        if (value > most) most = value, where = r.at("scene") + " " + r.at("peer");
+        const std::vector<std::string> row = tableRow(autoTables, "| " + r.at("scene") + " | " + r.at("peer") + " |");
+        ASSERT_EQ(row.size(), 10u) << r.at("scene");
+        EXPECT_EQ(row[6], twoDecimals(value)) << r.at("scene") << " " << r.at("peer");
+        ++checked;
+    }
+    EXPECT_GE(checked, 4u);
+    const std::string targetsTable = all.substr(0, all.find("### auto against seed and robust (1 spp)"));
+    const std::vector<std::string> row = tableRow(targetsTable, "| 13 time |");
+    ASSERT_EQ(row.size(), 4u) << targetsTable;
+    EXPECT_NE(row[2].find("auto ÷ seed (rendered in turn): worst " + twoDecimals(most) + " (" + where + ")"),
+              std::string::npos)
+        << row[2];
 }
 
 TEST(PlotTargets, ReplacesOnlyTheMarkedSectionsNamed) {
