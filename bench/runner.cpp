@@ -111,15 +111,16 @@ double Runner::estimateSeconds(const BenchCase& c) const {
     const double once = onceSeconds(c);
     const BenchCase oneRay{.group = c.group, .scene = c.scene, .peer = c.peer, .method = c.method};
     const double warmUp = once > ownWarmUpSeconds ? 0 : onceSeconds(oneRay);
-    const RepeatRule& r = plan_.repeat;
-    const double runs = std::clamp(std::ceil(r.minSeconds / std::max(once, 1e-9)), double(r.minRuns),
-                                   double(std::max(r.minRuns, r.maxRuns)));
-    // The versus peer's render before each of the case's, where calibrate() timed its method.
-    double versusOnce = 0;
+    // A repeat is the case's render and, where it has one, its versus peer's render before it
+    // (where calibrate() timed that peer's method): run()'s clock holds both.
+    double pair = once;
     if (const auto found = peers_.find({c.versus, 0}); !c.versus.empty() && found != peers_.end() &&
                                                       found->second.methods.contains(c.versusMethod))
-        versusOnce = onceSeconds({.group = c.group, .scene = c.scene, .peer = c.versus, .method = c.versusMethod});
-    return warmUp + runs * (once + versusOnce);
+        pair += onceSeconds({.group = c.group, .scene = c.scene, .peer = c.versus, .method = c.versusMethod});
+    const RepeatRule& r = plan_.repeat;
+    const double runs = std::clamp(std::ceil(r.minSeconds / std::max(pair, 1e-9)), double(r.minRuns),
+                                   double(std::max(r.minRuns, r.maxRuns)));
+    return warmUp + runs * pair;
 }
 
 const Image* Runner::reference(std::size_t scene, const std::string& key) const {
