@@ -31,16 +31,22 @@ auto Reference<Real>::sizeR(Vec3 v) -> Real {
 // |l| > r + 4 (margin (that + u r) + u r) leaves |l| - r above the grazing margin
 // below by more than every rounding of both tests.
 template <class Real>
-bool Reference<Real>::certainMiss(const RayR& ray, const Sphere& s) {
+auto Reference<Real>::missReach(Real originError, Real originSize, Real fSize, Real dirError,
+                                Real radius) -> Real {
     const Real u = roundoff;
+    const Real missBound = errorMargin * (originError + Real(2) * u * originSize +
+                                          fSize * (dirError + Real(5) * u) + u * radius) +
+                           u * radius;
+    return radius + Real(4) * missBound;
+}
+
+template <class Real>
+bool Reference<Real>::certainMiss(const RayR& ray, const Sphere& s) {
     const Vec3 f = ray.origin - s.center;
     const Real b = dotR(f, ray.dir);
     const Vec3 l = f - b * ray.dir;
-    const Real missBound =
-        errorMargin * (ray.originError + Real(2) * u * sizeR(ray.origin) +
-                       sizeR(f) * (ray.dirError + Real(5) * u) + u * s.radius) +
-        u * s.radius;
-    const Real beyond = s.radius + Real(4) * missBound;
+    const Real beyond =
+        missReach(ray.originError, sizeR(ray.origin), sizeR(f), ray.dirError, s.radius);
     return dotR(l, l) > beyond * beyond;
 }
 
@@ -292,15 +298,11 @@ auto Reference<Real>::primaryRay(glm::vec2 position) -> RayR {
 // certainMiss for primaryRay(position), its terms worked out for that ray: with d = (0, 0, 1)
 // and no error, f.d is f.z exactly (the other products are zeros), so l is (f.x, f.y, 0) up to
 // the signs of zeros and |l|^2 is f.x^2 + f.y^2; sizeR of the origin is |x| + |y|, and the zero
-// errors add nothing. The same roundings as certainMiss, in half the operations.
+// errors add nothing (0 + x is x). The same roundings as certainMiss, in half the operations.
 template <class Real>
 bool Reference<Real>::primaryCertainMiss(Vec3 origin, Real originSize, const Sphere& s) {
-    const Real u = roundoff;
     const Vec3 f = origin - s.center;
-    const Real missBound =
-        errorMargin * (Real(2) * u * originSize + sizeR(f) * (Real(5) * u) + u * s.radius) +
-        u * s.radius;
-    const Real beyond = s.radius + Real(4) * missBound;
+    const Real beyond = missReach(Real(0), originSize, sizeR(f), Real(0), s.radius);
     return f.x * f.x + f.y * f.y > beyond * beyond;
 }
 

@@ -62,6 +62,10 @@ struct Reference {
     // The twin's own: a line the kernel's sphereRoots would certainly call a miss, asked
     // without the square root (reference.cpp says why it is safe).
     static bool certainMiss(const RayR& ray, const Sphere& s);
+    // r + 4 m, m that test's bound of the grazing margin: a line farther than this from the
+    // centre is a certain miss (fSize: sizeR of the centre's offset from the origin).
+    static Real missReach(Real originError, Real originSize, Real fSize, Real dirError,
+                          Real radius);
     // sceneExtent: the scene's (scene.sceneExtent); the shader reads it from its push constants.
     static bool sphereRoots(const RayR& ray, const Sphere& s, RootsR& roots,
                             Real sceneExtent = realMax);
