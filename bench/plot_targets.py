@@ -211,12 +211,12 @@ def target_beats_tutorial(rows):
 def target_auto_time(rows):
     found, pair = one_sample(rows), dense_pair(rows)
     scenes = scenes_of(rows, BENCHMARK_GROUPS + (STRESS_GROUP,))
-    versus_seed = worst((auto_over_seed(found, s, p), f"{s} {p}") for s in scenes for p in BACKENDS)
+    ratios = [(value, f"{s} {p}") for s in scenes for p in BACKENDS
+              if (value := auto_over_seed(found, s, p)) is not None]
+    versus_seed = worst(ratios)
     growth = worst((ratio(ms(found, pair[1], p, m), ms(found, pair[0], p, m)), f"{p} {m}")
                    for p in BACKENDS for m in ("auto", "robust")) if pair else None
-    within = sum(1 for s in scenes for p in BACKENDS
-                 if (value := auto_over_seed(found, s, p)) is not None and value <= 1.3)
-    measured = sum(1 for s in scenes for p in BACKENDS if auto_over_seed(found, s, p) is not None)
+    within, measured = sum(1 for value, _ in ratios if value <= 1.3), len(ratios)
     in_turn = " (rendered in turn)" if in_turn_with_seed(found) else ""
     figure = (f"auto ÷ seed{in_turn}: worst {ratio_text(versus_seed)}, {within} of {measured} cases within 1.3; "
               f"{pair[1] if pair else '4096'} ÷ {pair[0] if pair else '512'}: worst {ratio_text(growth)}")
