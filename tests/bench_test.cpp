@@ -434,8 +434,10 @@ TEST(BenchPeers, TheProgramsBackendsAsPeersGiveTheirImagesAndCounts) {
 }
 
 #ifdef RT_HAVE_EMBREE
-// The Embree peers trace the tutorial's algorithm. On the default scene they give its very
-// bytes (measured: 0 pixels differ). With many small spheres they differ where the tutorial's
+// The Embree peers trace the tutorial's algorithm. On the default scene they give its bytes
+// but for a few pixels one step off, as Embree's kernels for the machine's ISA round its sphere
+// test: measured 0 pixels differ on a Xeon (AVX-512), 7 of 307 200 on an AMD EPYC (AVX2), none
+// by more than a step; the bound, 16, is twice that. With many small spheres they differ where the tutorial's
 // own sphere test cancels (B * B - dist * dist + r * r at a distance of 1000): measured on
 // this 64-sphere scene, 694 pixels of 23 751 (2.9 %) differ, 83 (0.35 %) by more than a step,
 // and Embree is the one nearer the reference (100 bad pixels against the tutorial's 1717 at
@@ -450,7 +452,9 @@ TEST(BenchPeers, EmbreeRendersTheTutorialsImage) {
     const std::size_t tutorialBad = compareImages(tutorialDense, reference).badPixels;
     for (const char* peer : {"embree", "embree-single"}) {
         const std::unique_ptr<bench::Renderer> embree = bench::peerNamed(peer).make({.threads = 2});
-        EXPECT_EQ(compareImages(embree->render(defaultScene, {}).image, tutorialDefault).differentPixels, 0u) << peer;
+        const ImageError onDefault = compareImages(embree->render(defaultScene, {}).image, tutorialDefault);
+        EXPECT_EQ(onDefault.badPixels, 0u) << peer;
+        EXPECT_LE(onDefault.differentPixels, 16u) << peer;
         const bench::RenderRecord record = embree->render(dense, {});
         ASSERT_EQ(record.image.width, dense.width);
         ASSERT_EQ(record.image.height, dense.height);
