@@ -102,6 +102,7 @@ rt_add_kernel(probeLoopLimitSpv probe_loop_limit.comp)
 
 # ---- the library: everything but main(), shared by the CLI, tests and benchmark ----------
 add_library(raytracer STATIC
+  host/base/heap_pages.cpp
   host/render/backend.cpp
   host/render/band_render.cpp
   host/render/method.cpp

@@ -2,6 +2,7 @@
 // DIR/results.csv for bench/plot.py. Where exceptions become exit codes.
 #include "base/errors.h"
 #include "base/exit_code.h"
+#include "base/heap_pages.h"
 #include "fma_ceiling.h"
 #include "image/atomic_file.h"
 #include "image/temporary_files.h"
@@ -116,6 +117,8 @@ int run(Options options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Before anything loads a driver, so that its compiler's blocks land on huge pages.
+    preferHugeHeapPages();
     installSignalCleanup();
     CLI::App app{"Measures render time against accuracy for every peer, method and sampling, "
                  "and writes DIR/results.csv for bench/plot.py.",

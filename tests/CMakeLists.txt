@@ -19,6 +19,7 @@ add_executable(raytrace_tests
   driver_select_test.cpp
   fault_injection_test.cpp
   file_watcher_test.cpp
+  heap_pages_test.cpp
   install_test.cpp
   keys_test.cpp
   letterbox_test.cpp

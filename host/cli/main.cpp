@@ -6,6 +6,7 @@
 #include "cli/version.h"
 #include "base/errors.h"
 #include "base/exit_code.h"
+#include "base/heap_pages.h"
 #include "image/atomic_file.h"
 #include "image/standard_output.h"
 #include "image/temporary_files.h"
@@ -201,6 +202,8 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Before anything loads a driver, so that its compiler's blocks land on huge pages.
+    preferHugeHeapPages();
     installSignalCleanup();
     // A reader of OUTPUT - that goes away would kill us silently with SIGPIPE; ignored, the
     // write fails with EPIPE and the program says so once and exits with 1.

@@ -1,0 +1,51 @@
+#include "base/heap_pages.h"
+
+#include <cstdint>
+#include <cstdlib>
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#define RT_HEAP_PAGES 1
+#endif
+
+namespace rt {
+
+#if RT_HEAP_PAGES
+namespace {
+
+bool adviseHeap() {
+    // A fixed mmap threshold (glibc stops adjusting it once M_TOP_PAD is set) at glibc's most,
+    // so that blocks up to 32 MiB (a render's pixels) come from the advised heap, as its
+    // dynamic threshold would let them after their first free. Trimming keeps the pad.
+    if (mallopt(M_MMAP_THRESHOLD, int(heapPagesBlockLimit)) == 0 ||
+        mallopt(M_TOP_PAD, int(heapPagesPad)) == 0)
+        return false;
+    const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    // A block larger than what the top of the heap has left (keepcost) grows the heap by
+    // itself and the pad.
+    const std::size_t grow = mallinfo2().keepcost + (std::size_t(64) << 10);
+    if (grow >= heapPagesBlockLimit) return false;
+    void* volatile block = std::malloc(grow);
+    std::free(block);
+    const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    constexpr std::uintptr_t hugePage = std::uintptr_t(2) << 20;
+    const std::uintptr_t start = (before + hugePage - 1) & ~(hugePage - 1);
+    if (after <= start) return false;
+    return madvise(reinterpret_cast<void*>(start), after - start, MADV_HUGEPAGE) == 0;
+}
+
+}  // namespace
+#endif
+
+bool preferHugeHeapPages() {
+#if RT_HEAP_PAGES
+    static const bool advised = adviseHeap();  // once; thread-safe
+    return advised;
+#else
+    return false;
+#endif
+}
+
+}  // namespace rt

@@ -1,0 +1,20 @@
+// Transparent huge pages for the heap. Creating a pipeline on lavapipe allocates some 10 MB of
+// small blocks (Mesa's NIR passes) and each 4 KiB page pays a fault on first touch: over a
+// quarter of the default scene's pipeline phase here (docs/performance.md, section 5).
+#pragma once
+
+#include <cstddef>
+
+namespace rt {
+
+// Grows the heap by heapPagesPad at once and asks the kernel for huge pages there
+// (madvise(MADV_HUGEPAGE)), keeping blocks under heapPagesBlockLimit on the heap, as glibc's
+// own glibc.malloc.hugetlb=1 tunable would if it could be set from inside the process. Once per
+// process; returns whether the advice was taken (false without glibc, under AddressSanitizer,
+// or where the kernel refuses it).
+bool preferHugeHeapPages();
+
+inline constexpr std::size_t heapPagesPad = std::size_t(64) << 20;
+inline constexpr std::size_t heapPagesBlockLimit = std::size_t(32) << 20;  // glibc's most
+
+}  // namespace rt
