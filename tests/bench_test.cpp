@@ -437,12 +437,12 @@ TEST(BenchPeers, TheProgramsBackendsAsPeersGiveTheirImagesAndCounts) {
 // The Embree peers trace the tutorial's algorithm. On the default scene they give its bytes
 // but for a few pixels one step off, as Embree's kernels for the machine's ISA round its sphere
 // test: measured 0 pixels differ on a Xeon (AVX-512), 7 of 307 200 on an AMD EPYC (AVX2), none
-// by more than a step; the bound, 16, is twice that. With many small spheres they differ where the tutorial's
-// own sphere test cancels (B * B - dist * dist + r * r at a distance of 1000): measured on
-// this 64-sphere scene, 694 pixels of 23 751 (2.9 %) differ, 83 (0.35 %) by more than a step,
-// and Embree is the one nearer the reference (100 bad pixels against the tutorial's 1717 at
-// 512 spheres, 640 x 480). The bound on bad pixels, 0.5 %, is the measured 0.35 % with room for
-// another ISA's rounding.
+// by more than a step; the bound, 16, is twice that. With many small spheres they differ where
+// the tutorial's own sphere test cancels (B * B - dist * dist + r * r at a distance of 1000):
+// measured on this 64-sphere scene, 694 pixels of 23 751 (2.9 %) differ, 83 (0.35 %) by more
+// than a step, and Embree is the one nearer the reference (100 bad pixels against the
+// tutorial's 1717 at 512 spheres, 640 x 480). The bound on bad pixels, 0.5 %, is the measured
+// 0.35 % with room for another ISA's rounding.
 TEST(BenchPeers, EmbreeRendersTheTutorialsImage) {
     const Scene defaultScene = loadScene(RT_SOURCE_DIR "/scenes/codermind.txt");
     const Scene dense = randomScene({.seed = 6, .spheres = 64, .width = 203, .height = 117});
