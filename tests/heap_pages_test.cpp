@@ -77,5 +77,14 @@ TEST(HeapPages, AdvisesTheHeapAndKeepsARendersPixelsOnIt) {
 #endif
 }
 
+// A user's own malloc tunables stand: the advice is not taken where GLIBC_TUNABLES names one.
+TEST(HeapPages, LeavesTheHeapToAUsersMallocTunables) {
+    EXPECT_TRUE(tunesMalloc("glibc.malloc.hugetlb=0"));
+    EXPECT_TRUE(tunesMalloc("glibc.pthread.rseq=0:glibc.malloc.mmap_threshold=131072"));
+    EXPECT_FALSE(tunesMalloc("glibc.pthread.rseq=0"));
+    EXPECT_FALSE(tunesMalloc("glibc.cpu.x86_shstk=on:xglibc.malloc.hugetlb=1"));
+    EXPECT_FALSE(tunesMalloc(""));
+}
+
 }  // namespace
 }  // namespace rt

@@ -1,5 +1,6 @@
 #include "base/heap_pages.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 
@@ -16,6 +17,8 @@ namespace rt {
 namespace {
 
 bool adviseHeap() {
+    const char* tunables = std::getenv("GLIBC_TUNABLES");
+    if (tunables && tunesMalloc(tunables)) return false;
     // A fixed mmap threshold (glibc stops adjusting it once M_TOP_PAD is set) at glibc's most,
     // so that blocks up to 32 MiB (a render's pixels) come from the advised heap, as its
     // dynamic threshold would let them after their first free. Trimming keeps the pad.
@@ -38,6 +41,16 @@ bool adviseHeap() {
 
 }  // namespace
 #endif
+
+bool tunesMalloc(std::string_view glibcTunables) {
+    // name=value pairs separated by colons; only whole names count
+    for (std::size_t start = 0; start <= glibcTunables.size();) {
+        const std::size_t end = std::min(glibcTunables.find(':', start), glibcTunables.size());
+        if (glibcTunables.substr(start, end - start).starts_with("glibc.malloc.")) return true;
+        start = end + 1;
+    }
+    return false;
+}
 
 bool preferHugeHeapPages() {
 #if RT_HEAP_PAGES

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string_view>
 
 namespace rt {
 
@@ -11,8 +12,12 @@ namespace rt {
 // (madvise(MADV_HUGEPAGE)), keeping blocks under heapPagesBlockLimit on the heap, as glibc's
 // own glibc.malloc.hugetlb=1 tunable would if it could be set from inside the process. Once per
 // process; returns whether the advice was taken (false without glibc, under AddressSanitizer,
-// or where the kernel refuses it).
+// where the kernel refuses it, or where GLIBC_TUNABLES sets malloc's own tunables: the user's
+// choice stands, glibc.malloc.hugetlb=0 included).
 bool preferHugeHeapPages();
+
+// Whether a GLIBC_TUNABLES value sets any of malloc's tunables (glibc.malloc.*).
+bool tunesMalloc(std::string_view glibcTunables);
 
 inline constexpr std::size_t heapPagesPad = std::size_t(64) << 20;
 inline constexpr std::size_t heapPagesBlockLimit = std::size_t(32) << 20;  // glibc's most
