@@ -7,7 +7,6 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -49,8 +48,14 @@ TEST(HeapPages, AdvisesTheHeapAndKeepsARendersPixelsOnIt) {
     // AddressSanitizer's allocator owns every block: there is no glibc heap to advise.
     EXPECT_FALSE(preferHugeHeapPages());
 #else
-    ASSERT_TRUE(std::filesystem::exists("/sys/kernel/mm/transparent_hugepage"))
-        << "this kernel has no transparent huge pages";
+    std::string enabled;
+    std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), enabled);
+    if (!hugePagesForAdvice(enabled)) {
+        // A kernel that gives advised memory no huge pages ("never", or none at all): the heap
+        // is left as it was. This machine and CI's say "always [madvise] never".
+        EXPECT_FALSE(preferHugeHeapPages()) << enabled;
+        return;
+    }
     ASSERT_TRUE(preferHugeHeapPages());
     EXPECT_TRUE(preferHugeHeapPages());  // once: asked again, the same answer
     // 640 x 480 pixels of 16 bytes, the default scene's, and a block near the limit: both
@@ -84,6 +89,15 @@ TEST(HeapPages, LeavesTheHeapToAUsersMallocTunables) {
     EXPECT_FALSE(tunesMalloc("glibc.pthread.rseq=0"));
     EXPECT_FALSE(tunesMalloc("glibc.cpu.x86_shstk=on:xglibc.malloc.hugetlb=1"));
     EXPECT_FALSE(tunesMalloc(""));
+}
+
+// The kernel's setting, as /sys/kernel/mm/transparent_hugepage/enabled shows it: the chosen
+// mode in brackets.
+TEST(HeapPages, AsksOnlyWhereTheKernelGivesHugePagesForAdvice) {
+    EXPECT_TRUE(hugePagesForAdvice("always [madvise] never"));
+    EXPECT_TRUE(hugePagesForAdvice("[always] madvise never"));
+    EXPECT_FALSE(hugePagesForAdvice("always madvise [never]"));
+    EXPECT_FALSE(hugePagesForAdvice(""));  // no such file: a kernel without them
 }
 
 }  // namespace

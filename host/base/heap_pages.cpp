@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <fstream>
+#include <string>
 
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 #include <malloc.h>
@@ -19,6 +21,14 @@ namespace {
 bool adviseHeap() {
     const char* tunables = std::getenv("GLIBC_TUNABLES");
     if (tunables && tunesMalloc(tunables)) return false;
+    // Where the kernel gives no huge pages for advice, the pad would buy nothing.
+    std::string enabled;
+    std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), enabled);
+    if (!hugePagesForAdvice(enabled)) return false;
+    // A block larger than what the top of the heap has left (keepcost) grows the heap by
+    // itself and the pad.
+    const std::size_t grow = mallinfo2().keepcost + (std::size_t(64) << 10);
+    if (grow >= heapPagesBlockLimit) return false;
     // A fixed mmap threshold (glibc stops adjusting it once M_TOP_PAD is set) at glibc's most,
     // so that blocks up to 32 MiB (a render's pixels) come from the advised heap, as its
     // dynamic threshold would let them after their first free. Trimming keeps the pad.
@@ -26,10 +36,6 @@ bool adviseHeap() {
         mallopt(M_TOP_PAD, int(heapPagesPad)) == 0)
         return false;
     const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
-    // A block larger than what the top of the heap has left (keepcost) grows the heap by
-    // itself and the pad.
-    const std::size_t grow = mallinfo2().keepcost + (std::size_t(64) << 10);
-    if (grow >= heapPagesBlockLimit) return false;
     void* volatile block = std::malloc(grow);
     std::free(block);
     const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
@@ -50,6 +56,11 @@ bool tunesMalloc(std::string_view glibcTunables) {
         start = end + 1;
     }
     return false;
+}
+
+bool hugePagesForAdvice(std::string_view enabled) {
+    return enabled.find("[always]") != std::string_view::npos ||
+           enabled.find("[madvise]") != std::string_view::npos;
 }
 
 bool preferHugeHeapPages() {

@@ -12,9 +12,14 @@ namespace rt {
 // (madvise(MADV_HUGEPAGE)), keeping blocks under heapPagesBlockLimit on the heap, as glibc's
 // own glibc.malloc.hugetlb=1 tunable would if it could be set from inside the process. Once per
 // process; returns whether the advice was taken (false without glibc, under AddressSanitizer,
-// where the kernel refuses it, or where GLIBC_TUNABLES sets malloc's own tunables: the user's
-// choice stands, glibc.malloc.hugetlb=0 included).
+// where the kernel gives no huge pages for advice, or where GLIBC_TUNABLES sets malloc's own
+// tunables: the user's choice stands, glibc.malloc.hugetlb=0 included; in these cases malloc's
+// settings are left as they were).
 bool preferHugeHeapPages();
+
+// Whether the kernel's /sys/kernel/mm/transparent_hugepage/enabled line ("always [madvise]
+// never") gives huge pages to advised memory.
+bool hugePagesForAdvice(std::string_view enabled);
 
 // Whether a GLIBC_TUNABLES value sets any of malloc's tunables (glibc.malloc.*).
 bool tunesMalloc(std::string_view glibcTunables);
