@@ -48,11 +48,11 @@ TEST(HeapPages, AdvisesTheHeapAndKeepsARendersPixelsOnIt) {
     // AddressSanitizer's allocator owns every block: there is no glibc heap to advise.
     EXPECT_FALSE(preferHugeHeapPages());
 #else
-    std::string enabled;
-    std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), enabled);
+    const std::string enabled = hugePagesSetting();
     if (!hugePagesForAdvice(enabled)) {
         // A kernel that gives advised memory no huge pages ("never", or none at all): the heap
-        // is left as it was. This machine and CI's say "always [madvise] never".
+        // is left as it was. The machine these tests were written on says
+        // "always [madvise] never".
         EXPECT_FALSE(preferHugeHeapPages()) << enabled;
         return;
     }

@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
-#include <string>
 
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 #include <malloc.h>
@@ -22,9 +21,7 @@ bool adviseHeap() {
     const char* tunables = std::getenv("GLIBC_TUNABLES");
     if (tunables && tunesMalloc(tunables)) return false;
     // Where the kernel gives no huge pages for advice, the pad would buy nothing.
-    std::string enabled;
-    std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), enabled);
-    if (!hugePagesForAdvice(enabled)) return false;
+    if (!hugePagesForAdvice(hugePagesSetting())) return false;
     // A block larger than what the top of the heap has left (keepcost) grows the heap by
     // itself and the pad.
     const std::size_t grow = mallinfo2().keepcost + (std::size_t(64) << 10);
@@ -56,6 +53,12 @@ bool tunesMalloc(std::string_view glibcTunables) {
         start = end + 1;
     }
     return false;
+}
+
+std::string hugePagesSetting() {
+    std::string enabled;
+    std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), enabled);
+    return enabled;
 }
 
 bool hugePagesForAdvice(std::string_view enabled) {

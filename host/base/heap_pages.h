@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace rt {
@@ -17,8 +18,11 @@ namespace rt {
 // settings are left as they were).
 bool preferHugeHeapPages();
 
-// Whether the kernel's /sys/kernel/mm/transparent_hugepage/enabled line ("always [madvise]
-// never") gives huge pages to advised memory.
+// The kernel's /sys/kernel/mm/transparent_hugepage/enabled line ("always [madvise] never"),
+// or "" where it has none.
+std::string hugePagesSetting();
+
+// Whether that line gives huge pages to advised memory.
 bool hugePagesForAdvice(std::string_view enabled);
 
 // Whether a GLIBC_TUNABLES value sets any of malloc's tunables (glibc.malloc.*).
