@@ -5,7 +5,7 @@
 // samples fit its loop budget, one invocation of the RT_SAMPLE_LOOP build traces all of an
 // item's samples instead (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE), or a grid's in chunks where only
 // some fit; a 1-spp render's build (RT_ONE_SAMPLE) writes one sample of each pixel of a tile
-// straight to it. Built once per method: RT_METHOD_SEED (the tutorial), RT_METHOD_REFERENCE (in
+// straight to it, in the workgroups the host lists (the background it writes itself). Built once per method: RT_METHOD_SEED (the tutorial), RT_METHOD_REFERENCE (in
 // float, or in double with RT_FLOAT64). The CPU twin is host/cpu/trace.h, function for function.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
@@ -218,8 +218,13 @@ void traceSamples(uint item, uvec2 pixel, out uint traced) {
 // render (host/render/variant.h's SampleKernel::single), with no code for sums or pixel lists,
 // which lavapipe 22.3 would run masked in every invocation, nor for counting its samples. The
 // same pixel as the build below gives for a dispatch with RT_SAMPLE_FIRST and RT_SAMPLE_LAST.
+// The workgroup it draws is an entry of the host's list (host/vulkan/tile_list.h): the tile's
+// workgroups whose rays may meet a sphere, already in scatteredWorkgroup's order, RT_NO_PIXEL
+// past its end. The others are background, which the host writes.
 void main() {
-    const uvec2 id = tilePosition();
+    const uint drawn = pixelList[gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x];
+    if (drawn == RT_NO_PIXEL) return;
+    const uvec2 id = unpackPosition(drawn) * gl_WorkGroupSize.xy + tileCell(gl_LocalInvocationIndex);
     if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
     const uvec2 pixel = uvec2(push.tileOriginX, push.tileOriginY) + id;
     loopBudget = push.loopBudget;

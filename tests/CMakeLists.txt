@@ -46,6 +46,7 @@ add_executable(raytrace_tests
   tga_test.cpp
   validation_test.cpp
   version_test.cpp
+  tile_list_test.cpp
   workgroup_order_test.cpp)
 target_link_libraries(raytrace_tests PRIVATE raytracer raytrace_bench_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(raytrace_tests PRIVATE

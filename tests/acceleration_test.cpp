@@ -2,12 +2,18 @@
 // with a BVH or without, and with the primary and shadow rays' lists (--accel cells) or without,
 // every method gives the same bytes on both backends, and the same pixels are in doubt.
 #include "base/errors.h"
+#include "render/plan_run.h"
+#include "scene/parse.h"
 #include "scene/acceleration.h"
 #include "scene/random_scene.h"
 #include "support.h"
 #include "vulkan/device_quirks.h"
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <utility>
+#include <vector>
 
 namespace rt {
 namespace {
@@ -75,6 +81,57 @@ INSTANTIATE_TEST_SUITE_P(Scenes, SameWithAndWithoutBvh,
                          [](const testing::TestParamInfo<AccelCase>& info) {
                              return std::to_string(info.param.spheres) + "spheres";
                          });
+
+// The background's cover (host/accel/primary_cells.h, built in acceleration.cpp from each
+// variant's grown boxes): every pixel of a cell it leaves out is black and unflagged in that
+// variant's CPU twin, on the default scene, every stress scene (seed's rounding far along z
+// reaches pixels beyond its spheres) and random ones, with a tree and without. The GPU writes
+// those pixels so without tracing them (host/vulkan/tile_list.h).
+template <class Row>
+void expectTheCoversBackgroundIsBlack(const PreparedScene& prepared, const std::string& name,
+                                      std::size_t& background, std::size_t& drawn) {
+    const auto& buffers = prepared.buffers<Row::variant>();
+    const PrimaryCover& cover = buffers.cover;
+    ASSERT_EQ(cover.columns, cellsAcross(buffers.width)) << name;
+    const auto traceRun = variantRun<Row>(prepared, {});
+    const auto width = unsigned(buffers.width);
+    std::vector<Rgb8> rgb(width);
+    std::vector<std::uint8_t> flags(width);
+    for (unsigned y = 0; y < unsigned(buffers.height); ++y) {
+        traceRun(cpu::PixelRun{.first = {0u, y}, .count = width, .rgb = rgb.data(), .flags = flags.data()},
+                 gridLevels(1));
+        for (unsigned x = 0; x < width; ++x) {
+            const bool shown = (rgb[x].r | rgb[x].g | rgb[x].b | flags[x]) != 0;
+            if (cover.metAt(x / RT_CELL_SIZE, y / RT_CELL_SIZE)) {
+                drawn += shown;
+                continue;
+            }
+            ++background;
+            ASSERT_FALSE(shown) << name << ", variant " << int(Row::variant) << ": pixel " << x
+                                << ", " << y << " outside the cover";
+        }
+    }
+}
+
+TEST(Acceleration, TheCoversBackgroundIsBlackInEveryVariant) {
+    std::vector<std::pair<std::string, Scene>> scenes;
+    scenes.emplace_back("codermind.txt", loadScene(test::sourceDirectory() / "scenes/codermind.txt"));
+    for (const auto& entry : std::filesystem::directory_iterator(test::sourceDirectory() / "scenes/stress"))
+        scenes.emplace_back(entry.path().filename().string(), loadScene(entry.path()));
+    scenes.emplace_back("random 64", randomScene({.seed = 41, .spheres = 64, .width = 160, .height = 120}));
+    std::size_t background = 0, drawn = 0;
+    for (const auto& [name, scene] : scenes)
+        for (const Accel accel : {Accel::automatic, Accel::none, Accel::bvh}) {
+            const PreparedScene seed(scene, Method::seed, accel);
+            expectTheCoversBackgroundIsBlack<VariantRow<Variant::seed>>(seed, name, background, drawn);
+            const PreparedScene automatic(scene, Method::automatic, accel);
+            expectTheCoversBackgroundIsBlack<VariantRow<Variant::robust>>(automatic, name, background, drawn);
+            expectTheCoversBackgroundIsBlack<VariantRow<Variant::float64>>(automatic, name, background, drawn);
+        }
+    // Neither side empty: the cover leaves pixels out, and what it keeps shows something.
+    EXPECT_GT(background, 1000000u);
+    EXPECT_GT(drawn, 1000000u);
+}
 
 TEST(Acceleration, AutoBuildsATreeFromTheCrossoverOn) {
     EXPECT_FALSE(usesBvh(bvhCrossover - 1, Accel::automatic));

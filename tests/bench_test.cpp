@@ -369,7 +369,14 @@ TEST(BenchInput, TheTargetsSmokePlanRecordsThreadsAndRetracedPixels) {
             << row.at("scene") << " " << row.at("group") << " " << row.at("method");
         EXPECT_EQ(row.at("versus_method"), alone ? "own" : againstSeed ? "seed" : "") << row.at("scene");
         if (alone || againstSeed) {
-            EXPECT_GT(number(row, "versus_ratio"), 0) << row.at("scene");
+            // A GPU render whose workgroups are all background dispatches nothing: 0 ms, and a
+            // ratio of 0 (robust's and auto's far-small-spheres at 48 x 32; seed's boxes, grown
+            // more, reach into the image).
+            if (number(row, "median_ms") > 0) {
+                EXPECT_GT(number(row, "versus_ratio"), 0) << row.at("scene");
+            } else {
+                EXPECT_EQ(number(row, "versus_ratio"), 0) << row.at("scene");
+            }
         } else {
             EXPECT_EQ(row.at("versus_ratio"), "") << row.at("scene");
         }

@@ -223,20 +223,21 @@ TEST(CliFaults, RefusesARenderLargerThanTheMemoryAllowed) {
     const auto scene = writeSizedScene(folder.path(), 65535, 65535);
     const std::string text = test::readText(scene);
     // In one band: 65535 * 65535 * 3 image bytes and as many flag bytes, 1 MiB of TGA chunk,
-    // 16 MiB of GPU tile, 128 bytes of scene.
+    // 16 MiB of GPU tile and 512 KiB of its list of workgroups, 128 bytes of scene and 96 of
+    // its boxes (too many cells for a cover of the background).
     expectFailure(runRaytrace({scene.string(), folder.output().string(), "--max-memory", "4G",
                                "--band-rows", "65535"}),
                   2,
-                  "sized.txt:2: the 65535 x 65535 image needs about 16 GiB (17197170820 bytes) to "
+                  "sized.txt:2: the 65535 x 65535 image needs about 16 GiB (17197695204 bytes) to "
                   "render and write as TGA, more than --max-memory 4.0 GiB allows");
     // Streamed in its default bands of 256 rows (16 Mi pixels) it needs a band's worth: 4 bytes a
-    // pixel of the band, the 16 MiB tile and the 1 MiB chunk.
+    // pixel of the band, the 16 MiB tile and its list, and the 1 MiB chunk.
     expectFailure(runRaytrace({scene.string(), folder.output().string(), "--max-memory", "64M"}), 2,
-                  "sized.txt:2: the 65535 x 65535 image needs about 81 MiB (84933760 bytes) to "
+                  "sized.txt:2: the 65535 x 65535 image needs about 81 MiB (85458144 bytes) to "
                   "render and write as TGA, more than --max-memory 64 MiB allows");
     folder.expectUntouched({{"sized.txt", text}});
     expectFailure(runRaytrace({defaultScene, folder.output().string(), "--max-memory", "1M"}), 2,
-                  "codermind.txt:5: the 640 x 480 image needs about 3.3 MiB");
+                  "codermind.txt:5: the 640 x 480 image needs about 3.4 MiB");
     // Adaptive sampling also keeps the GPU's running sums and the refine pass's copy and list.
     expectFailure(runRaytrace({defaultScene, folder.output().string(), "--max-memory", "20M",
                                "--spp", "adaptive"}),

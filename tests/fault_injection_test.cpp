@@ -27,10 +27,15 @@ namespace rt {
 namespace {
 
 // 32 x 32 pixels: every run is short, and the sweep is a few hundred of them.
+// The default scene at 32 x 32, its spheres scaled by 1/20 into the image (else the image is
+// all background, which a GPU render does not dispatch: host/vulkan/tile_list.h).
 std::string smallScene() {
     std::string text = test::readText(test::sourceDirectory() / "scenes/codermind.txt");
     for (const auto& [from, to] : {std::pair{"Image.Width = 640", "Image.Width = 32"},
-                                   std::pair{"Image.Height = 480", "Image.Height = 32"}})
+                                   std::pair{"Image.Height = 480", "Image.Height = 32"},
+                                   std::pair{"Center = 233.0, 290.0, 0.0; Size = 100.0", "Center = 11.65, 14.5, 0.0; Size = 5.0"},
+                                   std::pair{"Center = 407.0, 290.0, 0.0; Size = 100.0", "Center = 20.35, 14.5, 0.0; Size = 5.0"},
+                                   std::pair{"Center = 320.0, 140.0, 0.0; Size = 100.0", "Center = 16.0, 7.0, 0.0; Size = 5.0"}})
         text.replace(text.find(from), std::string_view(from).size(), to);
     return text;
 }
@@ -308,7 +313,9 @@ TEST(FaultInjectionFeatures, WithoutFloat64RobustAndAutoRenderOnTheCpuTwin) {
                         test::readText(folder.path() / "cpu.tga"))
                 << what << ": other bytes than the CPU's";
         }
-    // The small scene: auto and seed on the device, no word of shaderFloat64; double refused.
+    // The small scene: auto and seed on the device, robust's kernel without the work in double;
+    // auto's few pixels in double go to the CPU for want of shaderFloat64 (13 of them), seed
+    // says no word of it; double refused.
     const auto small = [&](const std::string& method) {
         return test::runRaytrace({folder.scene().string(), (folder.path() / "small.tga").string(),
                                   "--method", method, "--validate", "--stats"},
@@ -318,7 +325,9 @@ TEST(FaultInjectionFeatures, WithoutFloat64RobustAndAutoRenderOnTheCpuTwin) {
         const test::ProcessResult onDevice = small(method);
         EXPECT_EQ(onDevice.exitCode, 0) << method << ": " << onDevice.err;
         EXPECT_EQ(onDevice.err, "") << method;
-        EXPECT_EQ(onDevice.out.find("shaderFloat64"), std::string::npos) << method << ": " << onDevice.out;
+        EXPECT_EQ(onDevice.out.find(note), std::string::npos) << method << ": " << onDevice.out;
+        EXPECT_EQ(onDevice.out.find("shaderFloat64") != std::string::npos, method == "auto")
+            << method << ": " << onDevice.out;
     }
     const test::ProcessResult refused = small("double");
     EXPECT_EQ(refused.exitCode, 2);  // bad input: host/base/exit_code.h

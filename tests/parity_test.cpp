@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+#include <utility>
+
 namespace rt {
 namespace {
 
@@ -15,6 +18,46 @@ TEST(Parity, DefaultSceneGpuEqualsCpu) {
     const Scene scene = loadScene(test::sourceDirectory() / "scenes/codermind.txt");
     test::expectParity(test::render(test::gpu(), scene), test::render(test::cpu(), scene),
                        "codermind.txt");
+}
+
+// A one-sample dispatch leaves out the workgroups no sphere is within reach of
+// (host/vulkan/tile_list.h), and the host writes their background: the same bytes and flags as
+// the CPU, which traces every pixel, for every method, also in tiles of 97 x 10 pixels whose
+// workgroups straddle the cells; and a scene whose sphere covers the image leaves none out.
+TEST(Parity, TheBackgroundLeftOutOfTheDispatchIsTheCpus) {
+    const std::unique_ptr<Backend> tiled =
+        makeBackend({.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 1000});
+    const Scene scene = loadScene(test::sourceDirectory() / "scenes/codermind.txt");
+    Scene small = scene;  // the default scene's spheres, in 97 x 61 pixels
+    small.width = 97;
+    small.height = 61;
+    for (Sphere& s : small.spheres) {
+        s.center = s.center / 6.0;
+        s.radius /= 6;
+    }
+    for (Method method : {Method::seed, Method::robust, Method::float64, Method::automatic})
+        for (auto [what, backend, shown] : {std::tuple("whole", &test::gpu(), &std::as_const(scene)),
+                                            std::tuple("tiled", tiled.get(), &std::as_const(small))}) {
+            const RenderSettings settings{.method = method};
+            RenderReport gpuReport, cpuReport;
+            const std::string name = std::string(methodInfo(method).name) + ", " + what;
+            test::expectParity(backend->render(*shown, settings, gpuReport),
+                               test::cpu().render(*shown, settings, cpuReport), name);
+            EXPECT_EQ(gpuReport.tally, cpuReport.tally) << name;
+            EXPECT_EQ(gpuReport.primaryRays, cpuReport.primaryRays) << name;
+            // Measured: 2 818 (seed, whose boxes grow by some 10 pixels) to 3 058 of the
+            // default scene's 4 800 workgroups are background; 19 to 68 of the small one's 169.
+            EXPECT_GT(gpuReport.backgroundWorkgroups, shown == &scene ? 2400u : 0u) << name;
+            EXPECT_LT(gpuReport.backgroundWorkgroups, gpuReport.tileWorkgroups) << name;
+        }
+    Scene covered = scene;
+    covered.spheres.resize(1);
+    covered.spheres[0].center = {320, 240, 1000};
+    covered.spheres[0].radius = 1000;
+    RenderReport report;
+    test::gpu().render(covered, {}, report);
+    EXPECT_EQ(report.tileWorkgroups, 4800u);
+    EXPECT_EQ(report.backgroundWorkgroups, 0u);
 }
 
 struct RandomCase {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace rt {
@@ -78,6 +79,42 @@ TEST(PrimaryCells, TooManyEntriesBuildNone) {
     const PrimaryCells huge = buildPrimaryCells(offImage, 65535, 65535, 1);
     EXPECT_EQ(huge.columns, 0u);
     EXPECT_TRUE(huge.entries.empty());
+}
+
+// The background's cells are the cells without a list, for the same boxes and pad.
+TEST(PrimaryCells, TheCoverHoldsTheCellsThatHaveAList) {
+    const std::vector<Box> boxes = randomBoxes(40, 5);
+    const int width = 100, height = 61;
+    const double pad = 1.5;
+    const PrimaryCells cells = buildPrimaryCells(boxes, width, height, pad);
+    const PrimaryCover cover = primaryCover(boxes, width, height, pad);
+    ASSERT_EQ(cover.columns, cells.columns);
+    ASSERT_EQ(cover.rows, cells.rows);
+    std::size_t met = 0;
+    for (std::uint32_t y = 0; y < cover.rows; ++y)
+        for (std::uint32_t x = 0; x < cover.columns; ++x) {
+            const std::size_t c = std::size_t(y) * cells.columns + x;
+            EXPECT_EQ(cover.metAt(x, y), cells.entries[c + 1].sphere > cells.entries[c].sphere)
+                << "cell " << x << ", " << y;
+            met += cover.metAt(x, y);
+        }
+    // Some of each: 40 boxes over a part of the image, not all of it.
+    EXPECT_GT(met, 0u);
+    EXPECT_LT(met, cover.met.size());
+    // The pad counts: a box a pixel left of cell 2's positions is in it only with a pad.
+    const std::vector<Box> beside(1, Box{glm::dvec3(5.0, 3.0, 0), glm::dvec3(14.5, 4.0, 1)});
+    EXPECT_FALSE(primaryCover(beside, 64, 8, 0.5).metAt(2, 0));
+    EXPECT_TRUE(primaryCover(beside, 64, 8, 1.5).metAt(2, 0));
+    EXPECT_TRUE(primaryCover(beside, 64, 8, 0.5).metAt(1, 0));
+}
+
+TEST(PrimaryCells, NoCoverBeyondItsLimitAndNoneMetWithoutSpheres) {
+    EXPECT_EQ(primaryCover({}, 640, 480, 1).columns, 80u);
+    const PrimaryCover empty = primaryCover({}, 640, 480, 1);
+    EXPECT_EQ(std::ranges::count(empty.met, true), 0);
+    // 65535 x 65535 pixels are 8192 x 8192 cells, over maxCoverCells: no cover, so no pixel
+    // counts as background.
+    EXPECT_EQ(primaryCover({}, 65535, 65535, 1).columns, 0u);
 }
 
 }  // namespace

@@ -19,13 +19,16 @@ Scene sized(int width, int height) {
 }
 
 TEST(RenderMemory, CountsTheImageTheWriterTheGpuTileAndTheFlags) {
-    // 3 bytes a pixel, a 1 MiB TGA band, a GPU tile of 4 bytes a pixel (at most 4 Mi pixels),
-    // a byte of flags a pixel.
-    EXPECT_EQ(renderMemoryBytes(sized(100, 10), ImageFormat::tga), 3000u + (1u << 20) + 4000u + 1000u);
+    // 3 bytes a pixel, a 1 MiB TGA band, a GPU tile of 4 bytes a pixel (at most 4 Mi pixels)
+    // and its list of workgroups (8 bytes for 64 pixels), a byte of flags a pixel; two variants'
+    // covers of the background, a bit for each of the 13 x 2 cells.
+    EXPECT_EQ(renderMemoryBytes(sized(100, 10), ImageFormat::tga),
+              3000u + (1u << 20) + 4000u + 125u + 1000u + 2 * 4u);
     // stb's PNG encoder: a filtered copy and its compressed output, about twice the image.
-    EXPECT_EQ(renderMemoryBytes(sized(100, 10), ImageFormat::png), 9000u + 4000u + 1000u);
+    EXPECT_EQ(renderMemoryBytes(sized(100, 10), ImageFormat::png), 9000u + 4000u + 125u + 1000u + 2 * 4u);
+    // 8192 x 8192 cells: too many for a cover.
     EXPECT_EQ(renderMemoryBytes(sized(65535, 65535), ImageFormat::tga),
-              4ull * 65535 * 65535 + (1u << 20) + (16u << 20));
+              4ull * 65535 * 65535 + (1u << 20) + (16u << 20) + (512u << 10));
 }
 
 TEST(RenderMemory, CountsTheSumsOfSamplesAndAdaptiveSamplingsLists) {
@@ -43,9 +46,10 @@ TEST(RenderMemory, CountsTheScene) {
     Scene scene = sized(1, 1);
     const auto empty = renderMemoryBytes(scene, ImageFormat::tga);
     scene.spheres.resize(1000);
-    // Without a tree (the next test counts it); robust's copy in double too.
+    // Without a tree (the next test counts it); robust's copy in double too, and the boxes of
+    // two variants' covers (48 bytes a sphere).
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::none) - empty,
-              1000 * (sizeof(Sphere) + sizeof(gpu::GpuSphere) + sizeof(gpu::GpuSphereF64)));
+              1000 * (sizeof(Sphere) + sizeof(gpu::GpuSphere) + sizeof(gpu::GpuSphereF64)) + 2 * 48 * 1000);
 }
 
 TEST(RenderMemory, CountsTheTreeAndThePrimaryCellsOfTwoVariants) {
@@ -56,7 +60,8 @@ TEST(RenderMemory, CountsTheTreeAndThePrimaryCellsOfTwoVariants) {
     // With a tree: 13 nodes of 32 bytes, the order (4 bytes a sphere) and two copies of the
     // boxes (48 bytes each); with the cells too, the table (the 80 x 60 heads and one more, and
     // every sphere in every cell at most) of 8 bytes an entry, 4800 counts, 7 spans of 16 bytes.
-    const std::uint64_t tree = 13 * 32 + 7 * 4 + 2 * 48 * 7;
+    // Without a tree the covers count the boxes (48 bytes each) instead.
+    const std::uint64_t tree = 13 * 32 + 7 * 4 + 2 * 48 * 7 - 48 * 7;
     const std::uint64_t cells = (4801 + 7 * 4800) * 8 + 4 * 4800 + 7 * 16;
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::bvh) - few, 2 * tree);
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::cells) - few,
@@ -74,12 +79,12 @@ TEST(RenderMemory, CountsTheTreeAndThePrimaryCellsOfTwoVariants) {
     scene.spheres.resize(70000);
     const auto many = renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::none);
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga) - many,
-              2 * ((139999 * 32 + 70000 * 4 + 2 * 48 * 70000) + (std::uint64_t(1) << 21) * 8 +
+              2 * ((139999 * 32 + 70000 * 4 + 48 * 70000) + (std::uint64_t(1) << 21) * 8 +
                    4 * 4800 + 70000 * 16));
     Scene huge = sized(65535, 65535);
     huge.spheres.resize(8);
     const auto plain = renderMemoryBytes(huge, ImageFormat::tga, {}, 0, Accel::none);
-    EXPECT_EQ(renderMemoryBytes(huge, ImageFormat::tga) - plain, 2 * (15 * 32 + 8 * 4 + 2 * 48 * 8));
+    EXPECT_EQ(renderMemoryBytes(huge, ImageFormat::tga) - plain, 2 * (15 * 32 + 8 * 4 + 48 * 8));
 }
 
 TEST(RenderMemory, RefusesMoreThanTheLimitNamingTheLineOfTheSize) {
@@ -91,9 +96,9 @@ TEST(RenderMemory, RefusesMoreThanTheLimitNamingTheLineOfTheSize) {
         FAIL() << "accepted";
     } catch (const InputError& error) {
         EXPECT_EQ(std::string(error.what()),
-                  "scene.txt:5: the 1000 x 1000 image needs about 8.6 MiB (" +
+                  "scene.txt:5: the 1000 x 1000 image needs about 8.8 MiB (" +
                       std::to_string(needed) + " bytes) to render and write as TGA, more than "
-                      "--max-memory 8.6 MiB allows; render it smaller or raise --max-memory");
+                      "--max-memory 8.8 MiB allows; render it smaller or raise --max-memory");
     }
 }
 

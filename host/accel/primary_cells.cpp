@@ -21,6 +21,25 @@ bool cellSpan(double lo, double hi, std::uint32_t count, std::uint32_t& first, s
 
 }  // namespace
 
+PrimaryCover primaryCover(std::span<const Box> boxes, int width, int height, double pad) {
+    PrimaryCover cover;
+    if (width <= 0 || height <= 0) return cover;
+    const std::uint32_t columns = cellsAcross(width), rows = cellsAcross(height);
+    if (std::size_t(columns) * rows > maxCoverCells) return cover;
+    cover.columns = columns;
+    cover.rows = rows;
+    cover.met.assign(std::size_t(columns) * rows, false);
+    for (const Box& box : boxes) {
+        std::uint32_t x0, x1, y0, y1;
+        if (!cellSpan(box.lo.x - pad, box.hi.x + pad, columns, x0, x1) ||
+            !cellSpan(box.lo.y - pad, box.hi.y + pad, rows, y0, y1))
+            continue;
+        for (std::uint32_t y = y0; y <= y1; ++y)
+            for (std::uint32_t x = x0; x <= x1; ++x) cover.met[std::size_t(y) * columns + x] = true;
+    }
+    return cover;
+}
+
 PrimaryCells buildPrimaryCells(std::span<const Box> boxes, int width, int height, double pad) {
     PrimaryCells cells;
     if (boxes.empty() || width <= 0 || height <= 0) return cells;

@@ -34,4 +34,21 @@ inline constexpr std::size_t maxCellEntries = std::size_t(1) << 21;
 // plane. The near z is rounded down to float.
 PrimaryCells buildPrimaryCells(std::span<const Box> boxes, int width, int height, double pad);
 
+// Which cells a primary ray may meet or graze a sphere in: those whose list buildPrimaryCells
+// would give an entry, for the same boxes and pad, row by row. A ray of any other cell misses
+// every sphere by more than its method's margin, so its pixel is the background, black and with
+// no flag, in every method: the GPU leaves its workgroups out of a one-sample dispatch
+// (host/vulkan/tile_list.h). Built for any number of spheres, tree or none; none (columns 0)
+// where the cells would be more than maxCoverCells.
+struct PrimaryCover {
+    std::uint32_t columns = 0, rows = 0;
+    std::vector<bool> met;
+
+    bool metAt(std::uint32_t x, std::uint32_t y) const { return met[std::size_t(y) * columns + x]; }
+};
+
+inline constexpr std::size_t maxCoverCells = std::size_t(1) << 24;  // 2 MiB of bits
+
+PrimaryCover primaryCover(std::span<const Box> boxes, int width, int height, double pad);
+
 }  // namespace rt

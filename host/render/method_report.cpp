@@ -64,6 +64,11 @@ std::vector<std::string> renderNotes(const RenderReport& report) {
     std::vector<std::string> notes = report.notes;
     for (const auto& [why, pixels] : report.pixelsOnCpu)
         notes.push_back(why + ": " + std::to_string(pixels) + " pixels traced on the CPU");
+    if (report.backgroundWorkgroups > 0)
+        notes.push_back("device: " + std::to_string(report.backgroundWorkgroups) + " of " +
+                        std::to_string(report.tileWorkgroups) +
+                        " workgroups of 8 x 8 pixels left out as background (no sphere within "
+                        "reach of their primary rays)");
     for (std::string& note : countNotes(report.method, report.tally)) notes.push_back(std::move(note));
     return notes;
 }

@@ -37,6 +37,14 @@ std::uint64_t accelerationBytes(const Scene& scene, Accel accel) {
     return tree + copies * table * sizeof(gpu::GpuCellEntry) + 4 * cells + 16 * n + shadows;
 }
 
+// One variant's background cover (host/accel/primary_cells.h): a bit a cell, and the boxes it
+// is made from, which a tree's count holds where there is one.
+std::uint64_t coverBytes(const Scene& scene, Accel accel) {
+    const std::uint64_t n = scene.spheres.size();
+    const std::uint64_t cells = std::uint64_t(cellsAcross(scene.width)) * cellsAcross(scene.height);
+    return (usesBvh(n, accel) ? 0 : 48 * n) + (cells <= maxCoverCells ? (cells + 7) / 8 : 0);
+}
+
 }  // namespace
 
 std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sampling& sampling,
@@ -52,6 +60,9 @@ std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sa
                                 (png && banded ? 3 * pixels : 0);
     const std::uint64_t writer = png ? 2 * 3 * pixels : std::uint64_t(1) << 20;
     const std::uint64_t gpuTile = 4 * std::min<std::uint64_t>(band, std::uint64_t(1) << 22);
+    // A one-sample tile's list of workgroups (host/vulkan/tile_list.h), on the host and the
+    // device: 8 bytes for each 64 pixels.
+    const std::uint64_t tileList = gpuTile / 32;
     const std::uint64_t flags = band;
     const std::uint64_t sums = sampling.adaptive || sampling.gridSize > 1
                                    ? sizeof(gpu::GpuSampleSumF64) * std::min<std::uint64_t>(band, 1u << 20)
@@ -66,8 +77,8 @@ std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sa
         scene.materials.size() * (sizeof(Material) + sizeof(gpu::GpuMaterial)) +
         scene.lights.size() * (sizeof(Light) + sizeof(gpu::GpuLight));
     // A plan prepares at most two variants (auto: its float pass and double).
-    const std::uint64_t acceleration = 2 * accelerationBytes(scene, accel);
-    return image + writer + gpuTile + flags + sums + refine + sceneBytes + acceleration;
+    const std::uint64_t acceleration = 2 * (accelerationBytes(scene, accel) + coverBytes(scene, accel));
+    return image + writer + gpuTile + tileList + flags + sums + refine + sceneBytes + acceleration;
 }
 
 std::uint64_t physicalMemoryBytes() {

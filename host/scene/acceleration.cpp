@@ -113,13 +113,18 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
     buffers.lightCells = buffers.lightTable = 0;
     buffers.lightMargin = 0;
     buffers.cells.clear();
-    if (!usesBvh(buffers.spheres.size(), accel)) return;
-
     std::vector<Box> boxes;
     for (const auto& s : buffers.spheres) {
         const double reach = double(s.radius) + growth(double(s.radius), extent);
         boxes.push_back({glm::dvec3(s.center) - reach, glm::dvec3(s.center) + reach});
     }
+    // The background's cells, whatever the acceleration: the same boxes and pad as the cells'
+    // lists. A reference trace of no bounces is no background (its flag says the cap).
+    buffers.cover = variant == Variant::seed || buffers.maxBounces > 0
+                        ? primaryCover(boxes, buffers.width, buffers.height, primaryPad(variant, buffers))
+                        : PrimaryCover{};
+    if (!usesBvh(buffers.spheres.size(), accel)) return;
+
     const Bvh bvh = buildBvh(boxes);
     auto spheres = buffers.spheres;
     for (std::size_t i = 0; i < bvh.order.size(); ++i) buffers.spheres[i] = spheres[bvh.order[i]];

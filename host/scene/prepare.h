@@ -2,6 +2,7 @@
 // backends consume the very same buffers, so they start from identical bits.
 #pragma once
 
+#include "accel/primary_cells.h"
 #include "layout.h"
 #include "scene/scene.h"
 
@@ -50,6 +51,9 @@ struct SceneBuffersOf {
     std::uint32_t lightCells = 0, lightTable = 0;
     float lightMargin = 0;
     std::vector<gpu::GpuCellEntry> cells;
+    // The cells whose primary rays may meet a sphere (host/accel/primary_cells.h): the others
+    // are the background, which the GPU does not trace.
+    PrimaryCover cover;
     float sceneExtent = 0;  // the diagonal of the scene's bounds and of the start rectangle
     // Robust, from primaryInDoubleFrom spheres on: the spheres again in double, in the order of
     // `spheres`, where primary rays' hits are found again (host/cpu/primary_hit.h).

@@ -9,6 +9,7 @@
 #include "vulkan/device_errors.h"
 #include "vulkan/trace_pipeline.h"
 
+#include <algorithm>
 #include <type_traits>
 
 namespace rt::vulkan {
@@ -62,18 +63,20 @@ private:
 // What one pass's dispatches read and write besides the scene, and the set that binds it all.
 struct DeviceScene {
     // `items`: the most one dispatch draws, pixels of a tile or entries of a pixel list;
-    // `sums`: whether its items take more than one sample; `list`: whether it reads a list.
+    // `sums`: whether its items take more than one sample; `listEntries`: the most entries of
+    // the list it reads (a pixel list, or a one-sample tile's workgroups), 0 for none.
     // A Vulkan failure is a DeviceError that fewer rows may avoid (band_render.cpp retries).
     template <class Real>
     DeviceScene(const Context& context, const TracePipeline& pipeline, const SceneTexels& texels,
-                const SceneBuffersOf<Real>&, std::size_t items, bool sums, bool list) try
+                const SceneBuffersOf<Real>&, std::size_t items, bool sums, std::size_t listEntries) try
         : texels(texels),
           pixels(context, vk::DeviceSize(items) * 4, MemoryUse::readback),
-          pixelList(context, vk::DeviceSize(list ? items : 1) * 4, MemoryUse::upload),
+          pixelList(context, vk::DeviceSize(std::max<std::size_t>(listEntries, 1)) * 4, MemoryUse::upload),
           counters(context, sizeof(gpu::GpuCounters), MemoryUse::readback),
           sums(context, sizeof(SampleSum<Real>) * vk::DeviceSize(sums ? items : 1),
                MemoryUse::upload),
-          unsettled(context, 4 * (1 + vk::DeviceSize(list && sums ? items : 0)), MemoryUse::upload),
+          unsettled(context, 4 * (1 + vk::DeviceSize(listEntries != 0 && sums ? items : 0)),
+                    MemoryUse::upload),
           pool(createPool(context)),
           set(allocateSet(context, pool, pipeline)) {
         bind(context);

@@ -2,7 +2,6 @@
 
 #include "base/errors.h"
 #include "base/timer.h"
-#include "vulkan/workgroup_order.h"
 #include "vulkan/device_errors.h"
 
 namespace rt::vulkan {
@@ -30,7 +29,7 @@ DispatchBatch::DispatchBatch(const Context& context, std::size_t maxItems)
       timestamps_(context) {}
 
 void DispatchBatch::add(const TracePipeline& pipeline, DeviceScene& scene,
-                        const gpu::PushConstants& push, RenderReport& report) {
+                        const gpu::PushConstants& push, glm::uvec2 groups, RenderReport& report) {
     if (boundScene_ && boundScene_ != &scene) submit(report);
     if (!boundScene_) {
         const gpu::GpuCounters zero{};
@@ -55,7 +54,6 @@ void DispatchBatch::add(const TracePipeline& pipeline, DeviceScene& scene,
                                    vk::PipelineStageFlagBits::eComputeShader, {}, sumsReady, {}, {});
     commandBuffer_.pushConstants<gpu::PushConstants>(*pipeline.layout,
                                                      vk::ShaderStageFlagBits::eCompute, 0, push);
-    const glm::uvec2 groups = workgroupsOf(push);
     commandBuffer_.dispatch(groups.x, groups.y, 1);
     items_ += std::size_t(push.tileWidth) * push.tileHeight;
     if (items_ >= maxItems_) submit(report);

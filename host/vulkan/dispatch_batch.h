@@ -10,6 +10,7 @@
 #include "vulkan/device_scene.h"
 #include "vulkan/timestamps.h"
 #include "vulkan/trace_pipeline.h"
+#include "vulkan/workgroup_order.h"
 
 namespace rt::vulkan {
 
@@ -24,7 +25,13 @@ public:
     // A dispatch with another pipeline binds it; one for another scene first submits what the
     // batch holds, whose counters are that scene's.
     void add(const TracePipeline& pipeline, DeviceScene& scene, const gpu::PushConstants& push,
-             RenderReport& report);
+             RenderReport& report) {
+        add(pipeline, scene, push, workgroupsOf(push), report);
+    }
+    // The same with the dispatch's workgroups given: a one-sample tile's list of them
+    // (host/vulkan/tile_list.h), which draws fewer than its pixels ask for.
+    void add(const TracePipeline& pipeline, DeviceScene& scene, const gpu::PushConstants& push,
+             glm::uvec2 groups, RenderReport& report);
     // Submits what is recorded and waits: afterwards the host may read what it wrote.
     void submit(RenderReport& report);
 

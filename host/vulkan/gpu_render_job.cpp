@@ -10,6 +10,7 @@
 #include "render/tiles.h"
 #include "scene/settle_bound.h"
 #include "vulkan/fallback_policy.h"
+#include "vulkan/tile_list.h"
 #include "vulkan/workgroup_order.h"
 
 #include <algorithm>
@@ -351,15 +352,34 @@ private:
             device_.pipelineFor<Row>(constantsOf(buffers), sampling, report_);
         const int tileWidth = std::min({image.width, maxTileWidth, how.items});
         const int tileHeight = std::max(1, std::min(image.height, how.items / tileWidth));
+        const std::size_t tilePixels = std::size_t(tileWidth) * std::size_t(tileHeight);
+        const bool single = sampling == SampleKernel::single;
+        // The one-sample build draws the workgroups of a list (tileWorkgroups): as many
+        // entries at most as a tile has workgroups.
+        const glm::uvec2 mostGroups = workgroupsOf(std::uint32_t(tileWidth), std::uint32_t(tileHeight), false);
         DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
-                                std::size_t(tileWidth) * std::size_t(tileHeight), how.sums, false);
+                                tilePixels, how.sums,
+                                single ? std::size_t(mostGroups.x) * mostGroups.y : 0);
         for (Tile tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
             tile.y += job_.rows.first;  // the kernel draws pixels of the whole image
             if (grid) addSampleLoops<Row>(pipeline, deviceScene, tile, levels, how, 0u);
-            // The one-sample build counts no samples: one for each of the tile's pixels.
-            if (sampling == SampleKernel::single)
+            TileWorkgroups workgroups;
+            if (single) {
+                // The one-sample build counts no samples: one for each of the tile's pixels,
+                // the background's too (as the CPU twin counts them).
                 report_.primaryRays += std::uint64_t(tile.width) * std::uint64_t(tile.height);
-            for (std::size_t k = 0; k < cells.size() && !grid; ++k) {
+                const gpu::PushConstants push = pushConstants<Row>(tile, cells[0], RT_SAMPLE_FIRST | RT_SAMPLE_LAST);
+                workgroups = tileWorkgroups(buffers.cover, tile, workgroupsOf(push), push.workgroupStrides);
+                report_.tileWorkgroups += workgroups.drawn.size();
+                report_.backgroundWorkgroups +=
+                    workgroups.drawn.size() - std::size_t(std::ranges::count(workgroups.drawn, true));
+                if (!workgroups.list.empty()) {
+                    deviceScene.pixelList.upload(std::span<const std::uint32_t>(workgroups.list));
+                    device_.batch.add(pipeline, deviceScene, push,
+                                      {workgroups.groups.x, workgroups.dispatchRows()}, report_);
+                }
+            }
+            for (std::size_t k = 0; k < cells.size() && !grid && !single; ++k) {
                 const std::uint32_t sampleFlags = (k == 0 ? RT_SAMPLE_FIRST : 0u) |
                                                   (k + 1 == cells.size() ? RT_SAMPLE_LAST : 0u);
                 device_.batch.add(pipeline, deviceScene, pushConstants<Row>(tile, cells[k], sampleFlags), report_);
@@ -367,9 +387,12 @@ private:
             device_.batch.submit(report_);
             const Timer readTimer;
             const auto* pixels = static_cast<const std::uint32_t*>(deviceScene.pixels.read());
+            // The background the list left out: black, no flag, as the kernel would write it.
             for (int y = 0; y < tile.height; ++y)
                 for (int x = 0; x < tile.width; ++x)
-                    take(pixels[std::size_t(y) * std::size_t(tile.width) + std::size_t(x)],
+                    take(!single || workgroups.drawsPixel(std::uint32_t(x), std::uint32_t(y))
+                             ? pixels[std::size_t(y) * std::size_t(tile.width) + std::size_t(x)]
+                             : 0u,
                          glm::uvec2(tile.x + x, tile.y + y), left, false);
             report_.readbackMs += readTimer.milliseconds();
         }
@@ -391,7 +414,8 @@ private:
         const int height = int((chunk + std::size_t(width) - 1) / std::size_t(width));
         const Tile rows{0, 0, width, height};
         DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
-                                std::size_t(width) * std::size_t(height), how.sums, true);
+                                std::size_t(width) * std::size_t(height), how.sums,
+                                std::size_t(width) * std::size_t(height));
         std::vector<std::uint32_t> entries(std::size_t(width) * std::size_t(height));
         for (std::size_t start = 0; start < list.size(); start += entries.size()) {
             const std::size_t count = std::min(entries.size(), list.size() - start);
