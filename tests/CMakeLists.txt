@@ -13,6 +13,7 @@ add_executable(raytrace_tests
   xvfb.cpp
   bench_test.cpp
   cli_test.cpp
+  covered_run_test.cpp
   cli_bands_test.cpp
   cli_faults_test.cpp
   device_quirks_test.cpp

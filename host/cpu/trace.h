@@ -98,6 +98,11 @@ SampleSum<Real> samplePixel(const TraceSample& traceSample, glm::uvec2 pixel,
     return s;
 }
 
+// One sample at the pixel's own position: --spp 1, the tutorial's ray.
+inline bool oneSampleAtThePixel(const SampleLevels& levels) {
+    return levels.size() == 1 && levels[0].size() == 1 && levels[0][0] == SampleCell{};
+}
+
 // A run of pixels, each sampled and averaged as trace.comp packs it; returns the rays traced.
 // One sample at the pixel's own position (--spp 1, the tutorial's ray) is that sample, as
 // trace.comp's one dispatch writes it: nothing to place, sum or spread, and the run's loop is
@@ -105,7 +110,7 @@ SampleSum<Real> samplePixel(const TraceSample& traceSample, glm::uvec2 pixel,
 template <class Real, class TraceSample>
 std::uint64_t traceRun(const TraceSample& traceSample, const PixelRun& run,
                        const SampleLevels& levels, float threshold) {
-    if (levels.size() == 1 && levels[0].size() == 1 && levels[0][0] == SampleCell{}) {
+    if (oneSampleAtThePixel(levels)) {
         for (unsigned x = 0; x < run.count; ++x) {
             unsigned flags = 0;
             const glm::vec<3, Real> colour = traceSample(glm::vec2(run.first + glm::uvec2(x, 0u)), flags);

@@ -2,6 +2,7 @@
 // samples (host/render/supersampling.h) through the variant's traceSample, summed as trace.comp
 // sums them (host/cpu/trace.h). One row a kernel build of trace.comp; compiled here once, so
 // each exists in one contraction mode.
+#include "cpu/covered_run.h"
 #include "cpu/reference.h"
 #include "cpu/seed.h"
 #include "cpu/trace.h"
@@ -17,7 +18,9 @@ std::uint64_t referenceRun(const SceneBuffersOf<Real>& buffers, const cpu::Pixel
     const auto traceSample = [&](glm::vec2 position, unsigned& flags) {
         return cpu::Reference<Real>::traceReference(buffers, position, pass.untilUncertain, flags);
     };
-    return cpu::traceRun<Real>(traceSample, run, levels, pass.threshold);
+    return cpu::coveredRun(buffers.cover, run, levels, [&](const cpu::PixelRun& stretch) {
+        return cpu::traceRun<Real>(traceSample, stretch, levels, pass.threshold);
+    });
 }
 
 }  // namespace
@@ -32,7 +35,9 @@ std::uint64_t referenceRun(const SceneBuffersOf<Real>& buffers, const cpu::Pixel
         flags = 0;
         return cpu::traceSeed(buffers, position);
     };
-    return cpu::traceRun<float>(traceSample, run, levels, pass.threshold);
+    return cpu::coveredRun(buffers.cover, run, levels, [&](const cpu::PixelRun& stretch) {
+        return cpu::traceRun<float>(traceSample, stretch, levels, pass.threshold);
+    });
 }
 
 std::uint64_t VariantRow<Variant::robust>::traceRun(const SceneBuffers& buffers,

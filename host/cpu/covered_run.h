@@ -1,0 +1,49 @@
+// A run of a row's pixels with the background left out: at one sample a pixel, the pixels of
+// the cells the cover leaves out (host/accel/primary_cells.h's PrimaryCover: no sphere is within
+// reach of their rays) are black with no flag in every method, so they are written so, not
+// traced, as the GPU's one-sample dispatch leaves out the workgroups over them
+// (host/vulkan/tile_list.h). The met cells' pixels go to the variant's run in stretches.
+#pragma once
+
+#include "accel/primary_cells.h"
+#include "cpu/pixel_run.h"
+#include "cpu/ray_count.h"
+#include "cpu/trace.h"
+#include "layout.h"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace rt::cpu {
+
+// traceRun(run): the variant's run over a stretch of met cells; returns its rays (samples).
+template <class TraceRun>
+std::uint64_t coveredRun(const PrimaryCover& cover, const PixelRun& run, const SampleLevels& levels,
+                         const TraceRun& traceRun) {
+    if (cover.columns == 0 || !oneSampleAtThePixel(levels)) return traceRun(run);
+    const std::uint32_t row = run.first.y / RT_CELL_SIZE;
+    const auto metAt = [&](unsigned x) { return cover.metAt((run.first.x + x) / RT_CELL_SIZE, row); };
+    std::uint64_t rays = 0;
+    for (unsigned x = 0; x < run.count;) {
+        // The stretch from x to the end of the last cell alike.
+        const bool met = metAt(x);
+        unsigned end = x;
+        while (end < run.count && metAt(end) == met)
+            end = std::min(run.count, end + RT_CELL_SIZE - (run.first.x + end) % RT_CELL_SIZE);
+        const PixelRun stretch{run.first + glm::uvec2(x, 0u), end - x, run.rgb + x, run.flags + x};
+        if (met) {
+            rays += traceRun(stretch);
+        } else {
+            std::fill_n(stretch.rgb, stretch.count, Rgb8{0, 0, 0});
+            std::fill_n(stretch.flags, stretch.count, std::uint8_t(0));
+            // Their primary rays count as traced, as the kernel's count and a query that met
+            // nothing would count them (cpu/ray_count.h).
+            raysTraced += stretch.count;
+            rays += stretch.count;
+        }
+        x = end;
+    }
+    return rays;
+}
+
+}  // namespace rt::cpu
