@@ -5,7 +5,8 @@
 // samples fit its loop budget, one invocation of the RT_SAMPLE_LOOP build traces all of an
 // item's samples instead (RT_SAMPLE_GRID, RT_SAMPLE_ADAPTIVE), or a grid's in chunks where only
 // some fit; a 1-spp render's build (RT_ONE_SAMPLE) writes one sample of each pixel of a tile
-// straight to it, in the workgroups the host lists (the background it writes itself). Built once per method: RT_METHOD_SEED (the tutorial), RT_METHOD_REFERENCE (in
+// straight to it. A tile's dispatches draw the workgroups the host lists (the background it
+// writes itself). Built once per method: RT_METHOD_SEED (the tutorial), RT_METHOD_REFERENCE (in
 // float, or in double with RT_FLOAT64). The CPU twin is host/cpu/trace.h, function for function.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
@@ -126,22 +127,23 @@ uint averagePixel(SAMPLE_SUM_T s) {
     return packPixel(average, s.flags);
 }
 
-// The workgroup this one draws in its stead: layout.h's scatteredWorkgroup, for tiles and lists.
-uvec2 drawnWorkgroup() {
-    return scatteredWorkgroup(gl_WorkGroupID.xy, gl_NumWorkGroups.xy, push.workgroupStrides);
+// The tile position this invocation draws, or false: its workgroup is an entry of the host's
+// list (host/vulkan/tile_list.h), the tile's workgroups whose rays may meet a sphere, already
+// in scatteredWorkgroup's order, RT_NO_PIXEL past its end; within it, the cell layout.h's
+// tileCell gives, so that a subgroup's lanes trace neighbours. The others are background,
+// which the host writes.
+bool tilePosition(out uvec2 id) {
+    const uint drawn = pixelList[gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x];
+    id = unpackPosition(drawn) * gl_WorkGroupSize.xy + tileCell(gl_LocalInvocationIndex);
+    return drawn != RT_NO_PIXEL && id.x < push.tileWidth && id.y < push.tileHeight;
 }
 
-// The tile position this invocation draws: its drawn workgroup, and within it the cell
-// layout.h's tileCell gives, so that a subgroup's lanes trace neighbours.
-uvec2 tilePosition() {
-    return drawnWorkgroup() * gl_WorkGroupSize.xy + tileCell(gl_LocalInvocationIndex);
-}
-
-// The list entry this invocation draws (layout.h's listEntryOf). Laid out as a tile, an 8 x 8
-// workgroup over a list of 4 rows left half its lanes out, and took the rest from entries 4096
-// apart.
+// The list entry this invocation draws (layout.h's listEntryOf), its workgroups scattered by
+// scatteredWorkgroup. Laid out as a tile, an 8 x 8 workgroup over a list of 4 rows left half
+// its lanes out, and took the rest from entries 4096 apart.
 uint listEntry() {
-    return listEntryOf(drawnWorkgroup(), gl_NumWorkGroups.xy, gl_LocalInvocationIndex);
+    const uvec2 workgroup = scatteredWorkgroup(gl_WorkGroupID.xy, gl_NumWorkGroups.xy, push.workgroupStrides);
+    return listEntryOf(workgroup, gl_NumWorkGroups.xy, gl_LocalInvocationIndex);
 }
 
 #if defined(RT_SAMPLE_LOOP)
@@ -218,14 +220,9 @@ void traceSamples(uint item, uvec2 pixel, out uint traced) {
 // render (host/render/variant.h's SampleKernel::single), with no code for sums or pixel lists,
 // which lavapipe 22.3 would run masked in every invocation, nor for counting its samples. The
 // same pixel as the build below gives for a dispatch with RT_SAMPLE_FIRST and RT_SAMPLE_LAST.
-// The workgroup it draws is an entry of the host's list (host/vulkan/tile_list.h): the tile's
-// workgroups whose rays may meet a sphere, already in scatteredWorkgroup's order, RT_NO_PIXEL
-// past its end. The others are background, which the host writes.
 void main() {
-    const uint drawn = pixelList[gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x];
-    if (drawn == RT_NO_PIXEL) return;
-    const uvec2 id = unpackPosition(drawn) * gl_WorkGroupSize.xy + tileCell(gl_LocalInvocationIndex);
-    if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
+    uvec2 id;
+    if (!tilePosition(id)) return;
     const uvec2 pixel = uvec2(push.tileOriginX, push.tileOriginY) + id;
     loopBudget = push.loopBudget;
     uint flags;
@@ -253,8 +250,8 @@ void main() {
         if (packed == RT_NO_PIXEL) return;
         pixel = unpackPosition(packed);
     } else {
-        const uvec2 id = tilePosition();
-        if (id.x >= push.tileWidth || id.y >= push.tileHeight) return;
+        uvec2 id;
+        if (!tilePosition(id)) return;
         item = id.y * push.tileWidth + id.x;
         pixel = uvec2(push.tileOriginX, push.tileOriginY) + id;
     }

@@ -20,10 +20,11 @@ TEST(Parity, DefaultSceneGpuEqualsCpu) {
                        "codermind.txt");
 }
 
-// A one-sample dispatch leaves out the workgroups no sphere is within reach of
-// (host/vulkan/tile_list.h), and the host writes their background: the same bytes and flags as
-// the CPU, which traces every pixel, for every method, also in tiles of 97 x 10 pixels whose
-// workgroups straddle the cells; and a scene whose sphere covers the image leaves none out.
+// A tile's dispatches leave out the workgroups no sphere is within reach of
+// (host/vulkan/tile_list.h), and the host writes their background: the same bytes, flags and
+// rays as the CPU (which leaves out its cells the same way, tests/covered_run_test.cpp), for
+// every method, also in tiles of 97 x 10 pixels whose workgroups straddle the cells, at one
+// sample, 4 and adaptive; and a scene whose sphere covers the image leaves none out.
 TEST(Parity, TheBackgroundLeftOutOfTheDispatchIsTheCpus) {
     const std::unique_ptr<Backend> tiled =
         makeBackend({.kind = BackendKind::gpu, .validation = true, .maxTilePixels = 1000});
@@ -36,11 +37,13 @@ TEST(Parity, TheBackgroundLeftOutOfTheDispatchIsTheCpus) {
         s.radius /= 6;
     }
     for (Method method : {Method::seed, Method::robust, Method::float64, Method::automatic})
-        for (auto [what, backend, shown] : {std::tuple("whole", &test::gpu(), &std::as_const(scene)),
-                                            std::tuple("tiled", tiled.get(), &std::as_const(small))}) {
-            const RenderSettings settings{.method = method};
+        for (auto [what, backend, shown, spp] : {std::tuple("whole", &test::gpu(), &std::as_const(scene), "1"),
+                                                 std::tuple("tiled", tiled.get(), &std::as_const(small), "1"),
+                                                 std::tuple("tiled", tiled.get(), &std::as_const(small), "4"),
+                                                 std::tuple("tiled", tiled.get(), &std::as_const(small), "adaptive")}) {
+            const RenderSettings settings{.method = method, .sampling = samplingFromName(spp)};
             RenderReport gpuReport, cpuReport;
-            const std::string name = std::string(methodInfo(method).name) + ", " + what;
+            const std::string name = std::string(methodInfo(method).name) + ", " + what + ", spp " + spp;
             test::expectParity(backend->render(*shown, settings, gpuReport),
                                test::cpu().render(*shown, settings, cpuReport), name);
             EXPECT_EQ(gpuReport.tally, cpuReport.tally) << name;

@@ -1,4 +1,4 @@
-// host/vulkan/tile_list.h: a one-sample dispatch's list holds each workgroup a primary ray may
+// host/vulkan/tile_list.h: a tile's list holds each workgroup a primary ray may
 // meet a sphere from once, in the order the scattered dispatch would draw them, and leaves out
 // only workgroups whose every pixel lies in a cell without a sphere. (That the GPU's image is
 // then the CPU's: tests/parity_test.cpp.)
@@ -29,7 +29,7 @@ TEST(TileList, WithoutACoverEveryWorkgroupIsDrawnInTheScatteredOrder) {
     const std::uint32_t strides = vulkan::workgroupStrides(groups, true);
     const vulkan::TileWorkgroups t = vulkan::tileWorkgroups(PrimaryCover{}, tile, groups, strides);
     ASSERT_EQ(t.list.size(), std::size_t(groups.x) * groups.y);
-    EXPECT_EQ(t.dispatchRows(), groups.y);
+    EXPECT_EQ(t.dispatch(), groups);
     for (std::uint32_t y = 0; y < groups.y; ++y)
         for (std::uint32_t x = 0; x < groups.x; ++x) {
             const glm::uvec2 w = gpu::scatteredWorkgroup({x, y}, groups, strides);
@@ -70,7 +70,7 @@ TEST(TileList, ListsEachWorkgroupOverAMetCellOnceAndPadsTheLastRow) {
     EXPECT_EQ(listed.size(), expected.size());  // each once
     // Whole rows of the dispatch, the padding after every entry.
     EXPECT_EQ(t.list.size(), std::size_t(groups.x));
-    EXPECT_EQ(t.dispatchRows(), 1u);
+    EXPECT_EQ(t.dispatch(), glm::uvec2(groups.x, 1u));
     EXPECT_TRUE(std::all_of(t.list.begin() + std::ptrdiff_t(listed.size()), t.list.end(),
                             [](std::uint32_t e) { return e == RT_NO_PIXEL; }));
     // In the order the scattered dispatch draws them.

@@ -1,8 +1,9 @@
-// A run of a row's pixels with the background left out: at one sample a pixel, the pixels of
-// the cells the cover leaves out (host/accel/primary_cells.h's PrimaryCover: no sphere is within
-// reach of their rays) are black with no flag in every method, so they are written so, not
-// traced, as the GPU's one-sample dispatch leaves out the workgroups over them
-// (host/vulkan/tile_list.h). The met cells' pixels go to the variant's run in stretches.
+// A run of a row's pixels with the background left out: the pixels of the cells the cover
+// leaves out (host/accel/primary_cells.h's PrimaryCover: no sphere is within reach of their
+// rays, and every sample of a pixel lies in the pixel's cell) are black with no flag in every
+// method, so they are written so, not traced, as the GPU's tile dispatches leave out the
+// workgroups over them (host/vulkan/tile_list.h). The met cells' pixels go to the variant's
+// run in stretches.
 #pragma once
 
 #include "accel/primary_cells.h"
@@ -16,11 +17,21 @@
 
 namespace rt::cpu {
 
+// The samples samplePixel traces for a pixel whose every sample is black: all of them, but a
+// last level of several, which the levels before settle where any spread is within `threshold`.
+inline std::uint64_t backgroundSamples(const SampleLevels& levels, float threshold) {
+    std::uint64_t samples = 0;
+    for (std::size_t level = 0; level < levels.size(); ++level)
+        if (level == 0 || level + 1 < levels.size() || !(0.0f <= threshold)) samples += levels[level].size();
+    return samples;
+}
+
 // traceRun(run): the variant's run over a stretch of met cells; returns its rays (samples).
 template <class TraceRun>
 std::uint64_t coveredRun(const PrimaryCover& cover, const PixelRun& run, const SampleLevels& levels,
-                         const TraceRun& traceRun) {
-    if (cover.columns == 0 || !oneSampleAtThePixel(levels)) return traceRun(run);
+                         float threshold, const TraceRun& traceRun) {
+    if (cover.columns == 0) return traceRun(run);
+    const std::uint64_t samples = backgroundSamples(levels, threshold);
     const std::uint32_t row = run.first.y / RT_CELL_SIZE;
     const auto metAt = [&](unsigned x) { return cover.metAt((run.first.x + x) / RT_CELL_SIZE, row); };
     std::uint64_t rays = 0;
@@ -38,8 +49,8 @@ std::uint64_t coveredRun(const PrimaryCover& cover, const PixelRun& run, const S
             std::fill_n(stretch.flags, stretch.count, std::uint8_t(0));
             // Their primary rays count as traced, as the kernel's count and a query that met
             // nothing would count them (cpu/ray_count.h).
-            raysTraced += stretch.count;
-            rays += stretch.count;
+            raysTraced += stretch.count * samples;
+            rays += stretch.count * samples;
         }
         x = end;
     }

@@ -18,7 +18,7 @@ std::uint64_t referenceRun(const SceneBuffersOf<Real>& buffers, const cpu::Pixel
     const auto traceSample = [&](glm::vec2 position, unsigned& flags) {
         return cpu::Reference<Real>::traceReference(buffers, position, pass.untilUncertain, flags);
     };
-    return cpu::coveredRun(buffers.cover, run, levels, [&](const cpu::PixelRun& stretch) {
+    return cpu::coveredRun(buffers.cover, run, levels, pass.threshold, [&](const cpu::PixelRun& stretch) {
         return cpu::traceRun<Real>(traceSample, stretch, levels, pass.threshold);
     });
 }
@@ -35,7 +35,7 @@ std::uint64_t referenceRun(const SceneBuffersOf<Real>& buffers, const cpu::Pixel
         flags = 0;
         return cpu::traceSeed(buffers, position);
     };
-    return cpu::coveredRun(buffers.cover, run, levels, [&](const cpu::PixelRun& stretch) {
+    return cpu::coveredRun(buffers.cover, run, levels, pass.threshold, [&](const cpu::PixelRun& stretch) {
         return cpu::traceRun<float>(traceSample, stretch, levels, pass.threshold);
     });
 }

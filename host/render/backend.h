@@ -67,7 +67,7 @@ struct RenderReport {
     // 0 where the kernel traced, which counts primary rays only.
     std::uint64_t raysTraced = 0;
     std::uint64_t refinedPixels = 0;  // adaptive sampling: pixels given more than one ray
-    // The GPU's one-sample dispatches: their 8 x 8 workgroups, and those of them left out as
+    // The GPU's tile dispatches: their 8 x 8 workgroups, and those of them left out as
     // background (host/vulkan/tile_list.h).
     std::uint64_t tileWorkgroups = 0, backgroundWorkgroups = 0;
     std::vector<std::string> notes;  // what the backend chose, and why

@@ -60,7 +60,7 @@ std::uint64_t renderMemoryBytes(const Scene& scene, ImageFormat format, const Sa
                                 (png && banded ? 3 * pixels : 0);
     const std::uint64_t writer = png ? 2 * 3 * pixels : std::uint64_t(1) << 20;
     const std::uint64_t gpuTile = 4 * std::min<std::uint64_t>(band, std::uint64_t(1) << 22);
-    // A one-sample tile's list of workgroups (host/vulkan/tile_list.h), on the host and the
+    // A tile's list of workgroups (host/vulkan/tile_list.h), on the host and the
     // device: 8 bytes for each 64 pixels.
     const std::uint64_t tileList = gpuTile / 32;
     const std::uint64_t flags = band;

@@ -64,7 +64,7 @@ private:
 struct DeviceScene {
     // `items`: the most one dispatch draws, pixels of a tile or entries of a pixel list;
     // `sums`: whether its items take more than one sample; `listEntries`: the most entries of
-    // the list it reads (a pixel list, or a one-sample tile's workgroups), 0 for none.
+    // the list it reads (a pixel list, or a tile's workgroups), 0 for none.
     // A Vulkan failure is a DeviceError that fewer rows may avoid (band_render.cpp retries).
     template <class Real>
     DeviceScene(const Context& context, const TracePipeline& pipeline, const SceneTexels& texels,

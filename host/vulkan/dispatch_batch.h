@@ -28,7 +28,7 @@ public:
              RenderReport& report) {
         add(pipeline, scene, push, workgroupsOf(push), report);
     }
-    // The same with the dispatch's workgroups given: a one-sample tile's list of them
+    // The same with the dispatch's workgroups given: a tile's list of them
     // (host/vulkan/tile_list.h), which draws fewer than its pixels ask for.
     void add(const TracePipeline& pipeline, DeviceScene& scene, const gpu::PushConstants& push,
              glm::uvec2 groups, RenderReport& report);

@@ -311,7 +311,7 @@ private:
     template <class Row>
     void addSampleLoops(const TracePipeline& pipeline, DeviceScene& deviceScene, const Tile& tile,
                         const SampleLevels& levels, const SampleDispatch& how,
-                        std::uint32_t listFlag) {
+                        std::uint32_t listFlag, const TileWorkgroups* workgroups = nullptr) {
         const auto samples = std::uint32_t(samplesIn(levels));
         const bool adaptive = how.inOne == RT_SAMPLE_ADAPTIVE;
         const auto settle = adaptive ? samples - std::uint32_t(levels.back().size()) : samples;
@@ -328,8 +328,9 @@ private:
                 (first + count == samples ? RT_SAMPLE_LAST : 0u) |
                 (adaptive && first + count == settle ? RT_SAMPLE_SETTLE : 0u) |
                 (adaptive && first >= settle ? RT_SAMPLE_UNSETTLED_LIST : 0u);
-            device_.batch.add(pipeline, deviceScene,
-                              pushConstants<Row>(tile, grid, sampleFlags, first, count), report_);
+            const gpu::PushConstants push = pushConstants<Row>(tile, grid, sampleFlags, first, count);
+            device_.batch.add(pipeline, deviceScene, push,
+                              workgroups ? workgroups->dispatch() : workgroupsOf(push), report_);
             first += count;
         }
     }
@@ -352,48 +353,47 @@ private:
             device_.pipelineFor<Row>(constantsOf(buffers), sampling, report_);
         const int tileWidth = std::min({image.width, maxTileWidth, how.items});
         const int tileHeight = std::max(1, std::min(image.height, how.items / tileWidth));
-        const std::size_t tilePixels = std::size_t(tileWidth) * std::size_t(tileHeight);
-        const bool single = sampling == SampleKernel::single;
-        // The one-sample build draws the workgroups of a list (tileWorkgroups): as many
-        // entries at most as a tile has workgroups.
+        // A tile's dispatches draw the workgroups of a list (tileWorkgroups): as many entries
+        // at most as a tile has workgroups.
         const glm::uvec2 mostGroups = workgroupsOf(std::uint32_t(tileWidth), std::uint32_t(tileHeight), false);
         DeviceScene deviceScene(context_, pipeline, device_.texelsFor<Row>(job_.prepared), buffers,
-                                tilePixels, how.sums,
-                                single ? std::size_t(mostGroups.x) * mostGroups.y : 0);
+                                std::size_t(tileWidth) * std::size_t(tileHeight), how.sums,
+                                std::size_t(mostGroups.x) * mostGroups.y);
         for (Tile tile : planTiles(image.width, image.height, tileWidth, tileHeight)) {
             tile.y += job_.rows.first;  // the kernel draws pixels of the whole image
-            if (grid) addSampleLoops<Row>(pipeline, deviceScene, tile, levels, how, 0u);
-            TileWorkgroups workgroups;
-            if (single) {
-                // The one-sample build counts no samples: one for each of the tile's pixels,
-                // the background's too (as the CPU twin counts them).
+            const gpu::PushConstants first = pushConstants<Row>(tile, cells[0], RT_SAMPLE_FIRST);
+            const TileWorkgroups workgroups =
+                tileWorkgroups(buffers.cover, tile, workgroupsOf(first), first.workgroupStrides);
+            report_.tileWorkgroups += workgroups.drawn.size();
+            report_.backgroundWorkgroups +=
+                workgroups.drawn.size() - std::size_t(std::ranges::count(workgroups.drawn, true));
+            if (!workgroups.list.empty())
+                deviceScene.pixelList.upload(std::span<const std::uint32_t>(workgroups.list));
+            // The one-sample build counts no samples: one for each of the tile's pixels.
+            if (sampling == SampleKernel::single)
                 report_.primaryRays += std::uint64_t(tile.width) * std::uint64_t(tile.height);
-                const gpu::PushConstants push = pushConstants<Row>(tile, cells[0], RT_SAMPLE_FIRST | RT_SAMPLE_LAST);
-                workgroups = tileWorkgroups(buffers.cover, tile, workgroupsOf(push), push.workgroupStrides);
-                report_.tileWorkgroups += workgroups.drawn.size();
-                report_.backgroundWorkgroups +=
-                    workgroups.drawn.size() - std::size_t(std::ranges::count(workgroups.drawn, true));
-                if (!workgroups.list.empty()) {
-                    deviceScene.pixelList.upload(std::span<const std::uint32_t>(workgroups.list));
-                    device_.batch.add(pipeline, deviceScene, push,
-                                      {workgroups.groups.x, workgroups.dispatchRows()}, report_);
-                }
-            }
-            for (std::size_t k = 0; k < cells.size() && !grid && !single; ++k) {
+            if (grid && !workgroups.list.empty())
+                addSampleLoops<Row>(pipeline, deviceScene, tile, levels, how, 0u, &workgroups);
+            for (std::size_t k = 0; k < cells.size() && !grid && !workgroups.list.empty(); ++k) {
                 const std::uint32_t sampleFlags = (k == 0 ? RT_SAMPLE_FIRST : 0u) |
                                                   (k + 1 == cells.size() ? RT_SAMPLE_LAST : 0u);
-                device_.batch.add(pipeline, deviceScene, pushConstants<Row>(tile, cells[k], sampleFlags), report_);
+                device_.batch.add(pipeline, deviceScene, pushConstants<Row>(tile, cells[k], sampleFlags),
+                                  workgroups.dispatch(), report_);
             }
             device_.batch.submit(report_);
             const Timer readTimer;
             const auto* pixels = static_cast<const std::uint32_t*>(deviceScene.pixels.read());
-            // The background the list left out: black, no flag, as the kernel would write it.
+            // The background the list left out: black, no flag, as the kernel would write it,
+            // and its samples, which a kernel that counts them would have counted.
+            std::uint64_t background = 0;
             for (int y = 0; y < tile.height; ++y)
-                for (int x = 0; x < tile.width; ++x)
-                    take(!single || workgroups.drawsPixel(std::uint32_t(x), std::uint32_t(y))
-                             ? pixels[std::size_t(y) * std::size_t(tile.width) + std::size_t(x)]
-                             : 0u,
+                for (int x = 0; x < tile.width; ++x) {
+                    const bool drawn = workgroups.drawsPixel(std::uint32_t(x), std::uint32_t(y));
+                    background += !drawn;
+                    take(drawn ? pixels[std::size_t(y) * std::size_t(tile.width) + std::size_t(x)] : 0u,
                          glm::uvec2(tile.x + x, tile.y + y), left, false);
+                }
+            if (sampling != SampleKernel::single) report_.primaryRays += background * cells.size();
             report_.readbackMs += readTimer.milliseconds();
         }
     }

@@ -1,4 +1,4 @@
-// The workgroups a one-sample tile dispatch draws: only those whose pixels a primary ray may
+// The workgroups a tile's dispatches draw, at any sampling: only those whose pixels a primary ray may
 // meet a sphere from (host/accel/primary_cells.h's PrimaryCover), listed in the order
 // scatteredWorkgroup would draw them (host/vulkan/workgroup_order.h). The others are the
 // background, black with no flag in every method, which the host writes itself: on lavapipe a
@@ -25,7 +25,8 @@ struct TileWorkgroups {
     // a whole row of `groups.x`: the dispatch is groups.x x dispatchRows() workgroups.
     std::vector<std::uint32_t> list;
 
-    std::uint32_t dispatchRows() const { return std::uint32_t(list.size() / groups.x); }
+    // The dispatch's workgroups: the list's rows of groups.x.
+    glm::uvec2 dispatch() const { return {groups.x, std::uint32_t(list.size() / groups.x)}; }
     bool drawsPixel(std::uint32_t x, std::uint32_t y) const {  // in the tile
         return drawn[std::size_t(y / RT_WORKGROUP_SIZE_Y) * groups.x + x / RT_WORKGROUP_SIZE_X];
     }
