@@ -38,8 +38,9 @@ PrimaryCells buildPrimaryCells(std::span<const Box> boxes, int width, int height
 // would give an entry, for the same boxes and pad, row by row. A ray of any other cell misses
 // every sphere by more than its method's margin, so its pixel is the background, black and with
 // no flag, in every method: the GPU leaves its workgroups out of a tile's dispatches
-// (host/vulkan/tile_list.h) and the CPU twin its pixels out of a run (host/cpu/covered_run.h). Built for any number of spheres, tree or none; none (columns 0)
-// where the cells would be more than maxCoverCells.
+// (host/vulkan/tile_list.h) and the CPU twin its pixels out of a run (host/cpu/covered_run.h).
+// Built for any number of spheres, tree or none; none (columns 0) where the cells would be more
+// than maxCoverCells.
 struct PrimaryCover {
     std::uint32_t columns = 0, rows = 0;
     std::vector<bool> met;

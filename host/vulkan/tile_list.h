@@ -1,5 +1,5 @@
-// The workgroups a tile's dispatches draw, at any sampling: only those whose pixels a primary ray may
-// meet a sphere from (host/accel/primary_cells.h's PrimaryCover), listed in the order
+// The workgroups a tile's dispatches draw, at any sampling: only those whose pixels a primary
+// ray may meet a sphere from (host/accel/primary_cells.h's PrimaryCover), listed in the order
 // scatteredWorkgroup would draw them (host/vulkan/workgroup_order.h). The others are the
 // background, black with no flag in every method, which the host writes itself: on lavapipe a
 // workgroup of sky costs about what one of spheres does (22.3 runs a branch's body whether or
@@ -22,7 +22,7 @@ struct TileWorkgroups {
     glm::uvec2 groups{0};  // the tile's workgroups, as workgroupsOf counts them
     std::vector<bool> drawn;  // each of them, row by row: whether the list holds it
     // The drawn ones' positions (packPosition), in the scattered order, then RT_NO_PIXEL up to
-    // a whole row of `groups.x`: the dispatch is groups.x x dispatchRows() workgroups.
+    // a whole row of `groups.x`: the dispatch is those rows (dispatch()).
     std::vector<std::uint32_t> list;
 
     // The dispatch's workgroups: the list's rows of groups.x.
@@ -42,7 +42,7 @@ inline TileWorkgroups tileWorkgroups(const PrimaryCover& cover, const Tile& tile
         for (std::uint32_t gy = 0; gy < groups.y; ++gy)
             for (std::uint32_t gx = 0; gx < groups.x; ++gx) {
                 // The workgroup's pixels, clipped to the tile, and the cells that hold them
-                // (pixel p's one sample lies in cell p / RT_CELL_SIZE).
+                // (every sample of pixel p lies in cell p / RT_CELL_SIZE).
                 const auto x0 = std::uint32_t(tile.x) + gx * RT_WORKGROUP_SIZE_X;
                 const auto y0 = std::uint32_t(tile.y) + gy * RT_WORKGROUP_SIZE_Y;
                 const auto x1 = std::min(x0 + RT_WORKGROUP_SIZE_X, std::uint32_t(tile.x + tile.width)) - 1;
