@@ -17,13 +17,14 @@
 
 namespace rt::cpu {
 
-// The samples samplePixel traces for a pixel whose every sample is black: all of them, but a
-// last level of several, which the levels before settle where any spread is within `threshold`.
+// The samples samplePixel traces for a pixel whose every sample is black: asked of samplePixel
+// itself, so that its rule for settling a pixel early is the one counted.
 inline std::uint64_t backgroundSamples(const SampleLevels& levels, float threshold) {
-    std::uint64_t samples = 0;
-    for (std::size_t level = 0; level < levels.size(); ++level)
-        if (level == 0 || level + 1 < levels.size() || !(0.0f <= threshold)) samples += levels[level].size();
-    return samples;
+    const auto black = [](glm::vec2, unsigned& flags) {
+        flags = 0;
+        return glm::vec3(0.0f);
+    };
+    return samplePixel<float>(black, glm::uvec2(0u), levels, threshold).samples;
 }
 
 // traceRun(run): the variant's run over a stretch of met cells; returns its rays (samples).
