@@ -291,6 +291,42 @@ private:
         job_.flags[job_.indexOf(at)] = f;
     }
 
+    // A tile's pixels as the device left them (tile.width to a row), a workgroup's span of a row
+    // at a time: a pixel with no flag straight into the image, as take() would put it, any
+    // other through take(); the background the list left out black with no flag, as the kernel
+    // would write it. Returns the background's pixels, whose samples a kernel that counts them
+    // would have counted. (Pixel by pixel through take() and drawsPixel() this loop was most of
+    // the readback: 2.7 ms of a 640 x 480 render.)
+    std::uint64_t takeTile(const std::uint32_t* pixels, const Tile& tile,
+                           const TileWorkgroups& workgroups, Leftovers& left) {
+        std::uint64_t background = 0;
+        const auto width = std::uint32_t(tile.width);
+        for (std::uint32_t y = 0; y < std::uint32_t(tile.height); ++y) {
+            const std::uint32_t* row = pixels + std::size_t(y) * width;
+            const std::size_t start = job_.indexOf(glm::uvec2(unsigned(tile.x), unsigned(tile.y) + y));
+            Rgb8* rgb = job_.image.pixels.data() + start;
+            std::uint8_t* flags = job_.flags.data() + start;
+            for (std::uint32_t x0 = 0; x0 < width; x0 += RT_WORKGROUP_SIZE_X) {
+                const std::uint32_t x1 = std::min(x0 + RT_WORKGROUP_SIZE_X, width);
+                if (!workgroups.drawsPixel(x0, y)) {
+                    std::fill(rgb + x0, rgb + x1, Rgb8{});
+                    std::fill(flags + x0, flags + x1, std::uint8_t(0));
+                    background += x1 - x0;
+                    continue;
+                }
+                for (std::uint32_t x = x0; x < x1; ++x) {
+                    if (flagsOf(row[x]) != 0) {
+                        take(row[x], glm::uvec2(unsigned(tile.x) + x, unsigned(tile.y) + y), left, false);
+                        continue;
+                    }
+                    rgb[x] = rgbOf(row[x]);
+                    flags[x] = 0;
+                }
+            }
+        }
+        return background;
+    }
+
     // Adaptive sampling's choice, made on the host from the whole one-ray image, so that a
     // tile's edge pixels see their neighbours in the next tile.
     std::vector<std::uint32_t> refineList() {
@@ -383,16 +419,7 @@ private:
             device_.batch.submit(report_);
             const Timer readTimer;
             const auto* pixels = static_cast<const std::uint32_t*>(deviceScene.pixels.read());
-            // The background the list left out: black, no flag, as the kernel would write it,
-            // and its samples, which a kernel that counts them would have counted.
-            std::uint64_t background = 0;
-            for (int y = 0; y < tile.height; ++y)
-                for (int x = 0; x < tile.width; ++x) {
-                    const bool drawn = workgroups.drawsPixel(std::uint32_t(x), std::uint32_t(y));
-                    background += !drawn;
-                    take(drawn ? pixels[std::size_t(y) * std::size_t(tile.width) + std::size_t(x)] : 0u,
-                         glm::uvec2(tile.x + x, tile.y + y), left, false);
-                }
+            const std::uint64_t background = takeTile(pixels, tile, workgroups, left);
             if (sampling != SampleKernel::single) report_.primaryRays += background * cells.size();
             report_.readbackMs += readTimer.milliseconds();
         }
