@@ -47,6 +47,7 @@ add_executable(raytrace_tests
   tga_test.cpp
   validation_test.cpp
   version_test.cpp
+  pixel_list_order_test.cpp
   tile_list_test.cpp
   workgroup_order_test.cpp)
 target_link_libraries(raytrace_tests PRIVATE raytracer raytrace_bench_core GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -10,6 +10,7 @@
 #include "render/tiles.h"
 #include "scene/settle_bound.h"
 #include "vulkan/fallback_policy.h"
+#include "vulkan/pixel_list_order.h"
 #include "vulkan/tile_list.h"
 #include "vulkan/workgroup_order.h"
 
@@ -328,11 +329,15 @@ private:
     }
 
     // Adaptive sampling's choice, made on the host from the whole one-ray image, so that a
-    // tile's edge pixels see their neighbours in the next tile.
+    // tile's edge pixels see their neighbours in the next tile; in Z order, so that a
+    // subgroup's lanes refine neighbours (host/vulkan/pixel_list_order.h).
     std::vector<std::uint32_t> refineList() {
         const Timer timer;
+        std::vector<glm::uvec2> refine = pixelsToRefine(job_.image, sampling_.threshold);
+        sortAlongZOrder(refine);
         std::vector<std::uint32_t> list;
-        for (const glm::uvec2 p : pixelsToRefine(job_.image, sampling_.threshold))
+        list.reserve(refine.size());
+        for (const glm::uvec2 p : refine)
             list.push_back(gpu::packPosition(p.x, p.y + unsigned(job_.rows.first)));
         report_.refinedPixels += list.size();
         report_.traceMs += timer.milliseconds();  // the host's share of the work
