@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace rt {
@@ -88,6 +89,24 @@ TEST(PixelsToRefine, AreThePixelsBesideADifferenceBeyondTheThreshold) {
     coarse.at(0, 4) = {200, 0, 0};  // a corner: only the neighbours inside the image
     EXPECT_EQ(pixelsToRefine(coarse, 100),
               (std::vector<glm::uvec2>{{0, 3}, {1, 3}, {0, 4}, {1, 4}}));
+}
+
+// A difference is whole steps: beyond a threshold just under it, not beyond the threshold
+// itself; nothing is beyond 255 steps, nor a threshold that is not a number.
+TEST(PixelsToRefine, AWholeStepsDifferenceAgainstAnyThreshold) {
+    Image coarse(2, 1);
+    coarse.at(1, 0) = {0, 0, 9};
+    EXPECT_EQ(pixelsToRefine(coarse, 8.99f).size(), 2u);
+    EXPECT_TRUE(pixelsToRefine(coarse, 9).empty());
+    EXPECT_EQ(pixelsToRefine(coarse, 0).size(), 2u);
+    coarse.at(1, 0) = {255, 0, 0};
+    EXPECT_EQ(pixelsToRefine(coarse, 254.5f).size(), 2u);
+    EXPECT_TRUE(pixelsToRefine(coarse, 255).empty());
+    EXPECT_TRUE(pixelsToRefine(coarse, 1e9f).empty());
+    EXPECT_TRUE(pixelsToRefine(coarse, std::numeric_limits<float>::quiet_NaN()).empty());
+    coarse.at(1, 0) = {0, 0, 0};  // the same: beyond any threshold below 0 only
+    EXPECT_EQ(pixelsToRefine(coarse, -0.5f).size(), 2u);
+    EXPECT_TRUE(pixelsToRefine(coarse, 0).empty());
 }
 
 // Each backend with each method: the sampling is the same whatever traces the samples.

@@ -3,6 +3,7 @@
 #include "base/errors.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 
 namespace rt {
@@ -69,26 +70,33 @@ const SampleLevels& adaptiveLevels() {
 }
 
 std::vector<glm::uvec2> pixelsToRefine(const Image& coarse, float threshold) {
-    const auto differ = [threshold](Rgb8 a, Rgb8 b) {
-        return float(std::abs(a.r - b.r)) > threshold || float(std::abs(a.g - b.g)) > threshold ||
-               float(std::abs(a.b - b.b)) > threshold;
+    // A channel's difference is a whole number of steps, so it lies beyond the threshold where
+    // it exceeds the threshold's whole part (255 for a NaN, which no difference exceeds).
+    const int most = !(threshold < 255) ? 255 : threshold < 0 ? -1 : int(std::floor(threshold));
+    const auto differ = [most](Rgb8 a, Rgb8 b) {
+        return std::abs(a.r - b.r) > most || std::abs(a.g - b.g) > most || std::abs(a.b - b.b) > most;
     };
-    // Each pair of neighbours is compared once, and marks both of its pixels.
+    // Each pair of neighbours is compared once (right, and the three below), and marks both of
+    // its pixels; row by row, the borders' missing neighbours left out.
+    const auto width = std::size_t(coarse.width), height = std::size_t(coarse.height);
     std::vector<char> marked(coarse.pixels.size(), 0);
-    const auto index = [&](int x, int y) { return std::size_t(y) * std::size_t(coarse.width) + std::size_t(x); };
-    for (int y = 0; y < coarse.height; ++y)
-        for (int x = 0; x < coarse.width; ++x) {
-            const Rgb8 p = coarse.at(x, y);
-            for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 1}, {0, 1}, {1, 1}}) {
-                const int qx = x + dx, qy = y + dy;
-                if (qx < 0 || qx >= coarse.width || qy >= coarse.height) continue;
-                if (differ(p, coarse.at(qx, qy))) marked[index(x, y)] = marked[index(qx, qy)] = 1;
-            }
+    for (std::size_t y = 0; y < height; ++y) {
+        const Rgb8* row = coarse.pixels.data() + y * width;
+        char* mark = marked.data() + y * width;
+        for (std::size_t x = 0; x + 1 < width; ++x)
+            if (differ(row[x], row[x + 1])) mark[x] = mark[x + 1] = 1;
+        if (y + 1 == height) break;
+        const Rgb8* below = row + width;
+        char* markBelow = mark + width;
+        for (std::size_t x = 0; x < width; ++x) {
+            if (x > 0 && differ(row[x], below[x - 1])) mark[x] = markBelow[x - 1] = 1;
+            if (differ(row[x], below[x])) mark[x] = markBelow[x] = 1;
+            if (x + 1 < width && differ(row[x], below[x + 1])) mark[x] = markBelow[x + 1] = 1;
         }
+    }
     std::vector<glm::uvec2> pixels;
-    for (int y = 0; y < coarse.height; ++y)
-        for (int x = 0; x < coarse.width; ++x)
-            if (marked[index(x, y)]) pixels.push_back({x, y});
+    for (std::size_t i = 0; i < marked.size(); ++i)
+        if (marked[i]) pixels.push_back({unsigned(i % width), unsigned(i / width)});
     return pixels;
 }
 
