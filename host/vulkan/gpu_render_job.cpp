@@ -297,7 +297,7 @@ private:
     // other through take(); the background the list left out black with no flag, as the kernel
     // would write it. Returns the background's pixels, whose samples a kernel that counts them
     // would have counted. (Pixel by pixel through take() and drawsPixel() this loop was most of
-    // the readback: 2.7 ms of a 640 x 480 render.)
+    // the readback: 3.8 ms of a 640 x 480 render, against 1.0 now; docs/performance.md, section 9.)
     std::uint64_t takeTile(const std::uint32_t* pixels, const Tile& tile,
                            const TileWorkgroups& workgroups, Leftovers& left) {
         std::uint64_t background = 0;
