@@ -103,7 +103,6 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
     hit = HitR(-1, REAL(0), REAL(0), false, REAL(0), REAL(0));
     uint hitOrder = 0u;
     REAL nearestOther = REAL_MAX;  // the least low of every other candidate
-    REAL leastReach = REAL_MAX;
     bool narrowed = uncertain || !doubtCounts;
     BoxGrowth growth = rayGrowth(ray, narrowed);
     // A ray known only within a wide cone (a slope above RT_WIDE_SLOPE: convex mirrors widen a
@@ -117,6 +116,14 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
         growth.slope = 0.0;
         narrowed = true;
     }
+#ifdef RT_WITHOUT_TREE
+    // No tree: every sphere, as the walk's one leaf would give them (charged as that walk spends).
+    if (!spendAll(SPHERE_COUNT + 3u)) return;
+    [[dont_unroll]] for (uint k = 0u; k < SPHERE_COUNT; ++k)
+        considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, hit, hitOrder,
+                    nearestOther, doubt);
+#else
+    REAL leastReach = REAL_MAX;
     float margin = widestMargin(growth);
     const vec3 origin = vec3(ray.origin), inverseDir = walkInverse(vec3(ray.dir));
     float far = RT_FLOAT_MAX;
@@ -141,19 +148,53 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
             far = min(far, float(leastReach) + margin);
         }
     }
+#endif
     if (nearestOther < (hit.sphere < 0 ? REAL_MAX : hit.reach)) doubt = true;
+}
+
+// One sphere as a blocker of the shadow ray: true where it blocks the light clear of the
+// margins, which settles it; a blocker within them, or one that could be, leaves the answer in
+// doubt (whatever order the spheres come in).
+bool considerBlocker(RayR shadowRay, SPHERE_T s, REAL lightDistance, REAL distanceError,
+                     inout bool blocked, inout bool doubt) {
+    RootsR roots;
+    if (!sphereRoots(shadowRay, s, roots)) return false;
+    precise REAL rootMargin = ERROR_MARGIN * (roots.tError + distanceError);
+    const bool nearRoot = (roots.tNear > REAL(0) && roots.tNear < lightDistance);
+    const bool farRoot = (roots.tFar > REAL(0) && roots.tFar < lightDistance);
+    const bool close = roots.grazing || abs(roots.tNear) <= rootMargin ||
+                       abs(roots.tFar) <= rootMargin ||
+                       abs(roots.tNear - lightDistance) <= rootMargin ||
+                       abs(roots.tFar - lightDistance) <= rootMargin;
+    if (roots.hit && (nearRoot || farRoot)) {
+        if (!close) return true;
+        blocked = true;
+        doubt = true;
+    } else if (close && roots.tFar > -rootMargin && roots.tNear < lightDistance + rootMargin) {
+        doubt = true;
+    }
+    return false;
 }
 
 // Any surface between the point and the light. The sphere the point lies on is left through
 // its outside (the light is on the outer side of the normal), so it cannot be met again.
-// A blocker clear of the margins settles it; otherwise a blocker within them, or one that could
-// be, leaves the answer in doubt (whatever order the spheres come in).
 // The ray walks its light's list where the scene has them (lightList): as far as the boxes lie
 // within the light's distance, its margins at both ends and a little for the rounding.
 bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leaving, uint light,
               vec3 fromLight, bool uncertain, out bool doubt) {
     doubt = false;
     bool blocked = false;
+#ifdef RT_WITHOUT_TREE
+    // No tree: every sphere, as the walk's one leaf would give them (charged as that walk spends).
+    if (!spendAll(SPHERE_COUNT + 3u)) return blocked;
+    [[dont_unroll]] for (uint k = 0u; k < SPHERE_COUNT; ++k) {
+        if (int(k) == leaving) continue;
+        if (considerBlocker(shadowRay, sphereAt(k), lightDistance, distanceError, blocked, doubt)) {
+            doubt = false;
+            return true;
+        }
+    }
+#else
     const BoxGrowth growth = rayGrowth(shadowRay, uncertain);
     const float margin = widestMargin(growth);
     const vec3 origin = vec3(shadowRay.origin), inverseDir = walkInverse(vec3(shadowRay.dir));
@@ -164,27 +205,14 @@ bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leavin
                                    float(lightDistance) + margin, growth, first, count)) {
         for (uint k = first; spend() && k < first + count; ++k) {
             if (int(k) == leaving) continue;
-            RootsR roots;
-            if (!sphereRoots(shadowRay, sphereAt(k), roots)) continue;
-            precise REAL rootMargin = ERROR_MARGIN * (roots.tError + distanceError);
-            const bool nearRoot = (roots.tNear > REAL(0) && roots.tNear < lightDistance);
-            const bool farRoot = (roots.tFar > REAL(0) && roots.tFar < lightDistance);
-            const bool close = roots.grazing || abs(roots.tNear) <= rootMargin ||
-                               abs(roots.tFar) <= rootMargin ||
-                               abs(roots.tNear - lightDistance) <= rootMargin ||
-                               abs(roots.tFar - lightDistance) <= rootMargin;
-            if (roots.hit && (nearRoot || farRoot)) {
-                if (!close) {
-                    doubt = false;
-                    return true;
-                }
-                blocked = true;
-                doubt = true;
-            } else if (close && roots.tFar > -rootMargin && roots.tNear < lightDistance + rootMargin) {
-                doubt = true;
+            if (considerBlocker(shadowRay, sphereAt(k), lightDistance, distanceError, blocked,
+                                doubt)) {
+                doubt = false;
+                return true;
             }
         }
     }
+#endif
     return blocked;
 }
 

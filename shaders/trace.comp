@@ -11,6 +11,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_EXT_samplerless_texture_functions : require  // texelFetch on a textureBuffer
+#extension GL_EXT_control_flow_attributes : require       // [[dont_unroll]] (loop_budget.glsl)
 
 #include "layout.h"
 #include "real.glsl"

@@ -202,6 +202,31 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool pri
     if (nearestOther < (hit.sphere < 0 ? realMax : hit.reach)) doubt = true;
 }
 
+// One sphere as a blocker: true where it blocks the light clear of the margins; one within
+// them, or one that could be, leaves the answer in doubt.
+template <class Real>
+bool Reference<Real>::considerBlocker(const Buffers& scene, const RayR& shadowRay, const Sphere& s,
+                                      Real lightDistance, Real distanceError, bool& blocked,
+                                      bool& doubt) {
+    RootsR roots;
+    if (!sphereRoots(shadowRay, s, roots, Real(scene.sceneExtent))) return false;
+    const Real rootMargin = errorMargin * (roots.tError + distanceError);
+    const bool nearRoot = roots.tNear > Real(0) && roots.tNear < lightDistance;
+    const bool farRoot = roots.tFar > Real(0) && roots.tFar < lightDistance;
+    const bool close = roots.grazing || std::abs(roots.tNear) <= rootMargin ||
+                       std::abs(roots.tFar) <= rootMargin ||
+                       std::abs(roots.tNear - lightDistance) <= rootMargin ||
+                       std::abs(roots.tFar - lightDistance) <= rootMargin;
+    if (roots.hit && (nearRoot || farRoot)) {
+        if (!close) return true;
+        blocked = true;
+        doubt = true;
+    } else if (close && roots.tFar > -rootMargin && roots.tNear < lightDistance + rootMargin) {
+        doubt = true;
+    }
+    return false;
+}
+
 template <class Real>
 bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
                                Real distanceError, int leaving, std::uint32_t light,
@@ -219,26 +244,10 @@ bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real
                         float(lightDistance) + margin, growth, first, count)) {
         for (std::uint32_t k = first; k < first + count; ++k) {
             if (int(k) == leaving) continue;
-            RootsR roots;
-            if (!sphereRoots(shadowRay, scene.spheres[k], roots, Real(scene.sceneExtent)))
-                continue;
-            const Real rootMargin = errorMargin * (roots.tError + distanceError);
-            const bool nearRoot = roots.tNear > Real(0) && roots.tNear < lightDistance;
-            const bool farRoot = roots.tFar > Real(0) && roots.tFar < lightDistance;
-            const bool close = roots.grazing || std::abs(roots.tNear) <= rootMargin ||
-                               std::abs(roots.tFar) <= rootMargin ||
-                               std::abs(roots.tNear - lightDistance) <= rootMargin ||
-                               std::abs(roots.tFar - lightDistance) <= rootMargin;
-            if (roots.hit && (nearRoot || farRoot)) {
-                if (!close) {
-                    doubt = false;
-                    return true;
-                }
-                blocked = true;
-                doubt = true;
-            } else if (close && roots.tFar > -rootMargin &&
-                       roots.tNear < lightDistance + rootMargin) {
-                doubt = true;
+            if (considerBlocker(scene, shadowRay, scene.spheres[k], lightDistance, distanceError,
+                                blocked, doubt)) {
+                doubt = false;
+                return true;
             }
         }
     }

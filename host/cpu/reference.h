@@ -78,6 +78,9 @@ struct Reference {
     static void closestHit(const Buffers& scene, const RayR& ray, bool primary, int leaving,
                            bool leavingInside, bool uncertain, bool doubtCounts,
                            bool untilUncertain, HitR& hit, bool& doubt);
+    static bool considerBlocker(const Buffers& scene, const RayR& shadowRay, const Sphere& s,
+                                Real lightDistance, Real distanceError, bool& blocked,
+                                bool& doubt);
     static bool occluded(const Buffers& scene, const RayR& shadowRay, Real lightDistance,
                          Real distanceError, int leaving, std::uint32_t light,
                          glm::vec3 fromLight, bool uncertain, bool& doubt);
