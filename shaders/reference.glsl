@@ -153,8 +153,8 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
 }
 
 // One sphere as a blocker of the shadow ray: true where it blocks the light clear of the
-// margins, which settles it; a blocker within them, or one that could be, leaves the answer in
-// doubt (whatever order the spheres come in).
+// margins, which settles it (no doubt left); a blocker within them, or one that could be,
+// leaves the answer in doubt (whatever order the spheres come in).
 bool considerBlocker(RayR shadowRay, SPHERE_T s, REAL lightDistance, REAL distanceError,
                      inout bool blocked, inout bool doubt) {
     RootsR roots;
@@ -167,7 +167,10 @@ bool considerBlocker(RayR shadowRay, SPHERE_T s, REAL lightDistance, REAL distan
                        abs(roots.tNear - lightDistance) <= rootMargin ||
                        abs(roots.tFar - lightDistance) <= rootMargin;
     if (roots.hit && (nearRoot || farRoot)) {
-        if (!close) return true;
+        if (!close) {
+            doubt = false;
+            return true;
+        }
         blocked = true;
         doubt = true;
     } else if (close && roots.tFar > -rootMargin && roots.tNear < lightDistance + rootMargin) {
@@ -189,10 +192,8 @@ bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leavin
     if (!spendAll(SPHERE_COUNT + 3u)) return blocked;
     [[dont_unroll]] for (uint k = 0u; k < SPHERE_COUNT; ++k) {
         if (int(k) == leaving) continue;
-        if (considerBlocker(shadowRay, sphereAt(k), lightDistance, distanceError, blocked, doubt)) {
-            doubt = false;
+        if (considerBlocker(shadowRay, sphereAt(k), lightDistance, distanceError, blocked, doubt))
             return true;
-        }
     }
 #else
     const BoxGrowth growth = rayGrowth(shadowRay, uncertain);
@@ -206,10 +207,8 @@ bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leavin
         for (uint k = first; spend() && k < first + count; ++k) {
             if (int(k) == leaving) continue;
             if (considerBlocker(shadowRay, sphereAt(k), lightDistance, distanceError, blocked,
-                                doubt)) {
-                doubt = false;
+                                doubt))
                 return true;
-            }
         }
     }
 #endif

@@ -202,8 +202,8 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool pri
     if (nearestOther < (hit.sphere < 0 ? realMax : hit.reach)) doubt = true;
 }
 
-// One sphere as a blocker: true where it blocks the light clear of the margins; one within
-// them, or one that could be, leaves the answer in doubt.
+// One sphere as a blocker: true where it blocks the light clear of the margins, which settles
+// it (no doubt left); one within them, or one that could be, leaves the answer in doubt.
 template <class Real>
 bool Reference<Real>::considerBlocker(const Buffers& scene, const RayR& shadowRay, const Sphere& s,
                                       Real lightDistance, Real distanceError, bool& blocked,
@@ -218,7 +218,10 @@ bool Reference<Real>::considerBlocker(const Buffers& scene, const RayR& shadowRa
                        std::abs(roots.tNear - lightDistance) <= rootMargin ||
                        std::abs(roots.tFar - lightDistance) <= rootMargin;
     if (roots.hit && (nearRoot || farRoot)) {
-        if (!close) return true;
+        if (!close) {
+            doubt = false;
+            return true;
+        }
         blocked = true;
         doubt = true;
     } else if (close && roots.tFar > -rootMargin && roots.tNear < lightDistance + rootMargin) {
@@ -245,10 +248,8 @@ bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real
         for (std::uint32_t k = first; k < first + count; ++k) {
             if (int(k) == leaving) continue;
             if (considerBlocker(scene, shadowRay, scene.spheres[k], lightDistance, distanceError,
-                                blocked, doubt)) {
-                doubt = false;
+                                blocked, doubt))
                 return true;
-            }
         }
     }
     return blocked;
