@@ -118,6 +118,7 @@ add_library(raytracer STATIC
   host/scene/acceleration.cpp
   host/accel/bvh.cpp
   host/accel/light_cells.cpp
+  host/accel/node_grid.cpp
   host/accel/primary_cells.cpp
   host/scene/random_scene.cpp
   host/scene/scene_text.cpp

@@ -11,6 +11,7 @@ add_executable(scene-fuzz
   ${PROJECT_SOURCE_DIR}/host/scene/acceleration.cpp
   ${PROJECT_SOURCE_DIR}/host/accel/bvh.cpp
   ${PROJECT_SOURCE_DIR}/host/accel/light_cells.cpp
+  ${PROJECT_SOURCE_DIR}/host/accel/node_grid.cpp
   ${PROJECT_SOURCE_DIR}/host/accel/primary_cells.cpp
   ${PROJECT_SOURCE_DIR}/host/cpu/seed.cpp)
 target_include_directories(scene-fuzz PRIVATE ${PROJECT_SOURCE_DIR}/host ${PROJECT_SOURCE_DIR}/shaders)

@@ -13,16 +13,19 @@
 #include <cstdint>
 namespace rt::gpu {
 using uvec2 = glm::uvec2;
+using uvec3 = glm::uvec3;
 using vec3 = glm::vec3;
 using dvec3 = glm::dvec3;
 using uint = std::uint32_t;
 #define RT_STRUCT(Name) struct alignas(16) Name
 #define RT_STRUCT64(Name) struct alignas(32) Name
 #define RT_SHARED inline
+#define RT_PRECISE  // C++ is built with -ffp-contract=off: no fused multiply-add anywhere
 #else
 #define RT_STRUCT(Name) struct Name
 #define RT_STRUCT64(Name) struct Name
 #define RT_SHARED
+#define RT_PRECISE precise
 #endif
 
 // Workgroup of 8 x 8 invocations: one pixel (one sample of it) each. 64 fills two 32-wide warps or one
@@ -92,6 +95,8 @@ RT_SHARED uint listEntryOf(uvec2 workgroup, uvec2 groups, uint invocation) {
 #define RT_SPEC_LIGHT_CELLS 6    // shadow rays' cells across a face of each light's cube: 0 for none
 #define RT_SPEC_LIGHT_TABLE 7    // where in the cells' texels the shadow rays' table starts
 #define RT_SPEC_LIGHT_MARGIN 8   // the widest margin of a shadow ray the lists were built for
+#define RT_SPEC_NODE_BASE 9      // 9, 10, 11: the BVH's grid (GpuNode below): its lowest corner
+#define RT_SPEC_NODE_STEP 12     // 12, 13, 14: and its step along x, y and z
 
 // A cell of the primary rays' lists is this many pixels a side (host/accel/primary_cells.h).
 #define RT_CELL_SIZE 8
@@ -256,16 +261,33 @@ struct GpuCellEntry {
     float nearZ;
 };
 
-// A BVH node, in the depth-first order of host/accel/bvh.h. Its box is grown beyond its spheres
-// by what rounding can move their hits (host/scene/acceleration.cpp), so no sphere a brute-force
-// loop would find is ever culled. An inner node's first child is the next node; `skip` is the
-// node after its subtree; a leaf has `leaf` = packLeaf(first, count) (above).
+// A BVH node, in the depth-first order of host/accel/bvh.h, in one texel (RGBA32UI): a texel
+// fetch fewer a node visited, which on Mesa 22.3.6 is a call into a gather helper (a fifth of a
+// dense scene's trace: docs/performance.md, section 9). Its box's corners are 16-bit steps of the
+// tree's grid (nodeCorner below), lo rounded down and hi up, and the box is grown beyond its
+// spheres by what rounding can move their hits (host/scene/acceleration.cpp), so no sphere a
+// brute-force loop would find is ever culled. `link`: an inner node's first child is the next
+// node, and `link` is the node after its subtree; a leaf (RT_NODE_LEAF set) is followed by the
+// next node, and its low bits are packLeaf(first, count) (above).
 RT_STRUCT(GpuNode) {
-    vec3 lo;
-    uint skip;
-    vec3 hi;
-    uint leaf;
+    uint loXY;    // lo's steps: x in the low 16 bits, y in the high
+    uint loZHiX;  // lo's z, hi's x
+    uint hiYZ;    // hi's y, hi's z
+    uint link;
 };
+#define RT_NODE_LEAF 0x80000000u
+#define RT_NODE_STEPS 65535u  // a corner's steps run from 0 (the grid's base) to this
+
+RT_SHARED uvec3 nodeLoSteps(GpuNode n) { return uvec3(n.loXY & 0xFFFFu, n.loXY >> 16, n.loZHiX & 0xFFFFu); }
+RT_SHARED uvec3 nodeHiSteps(GpuNode n) { return uvec3(n.loZHiX >> 16, n.hiYZ & 0xFFFFu, n.hiYZ >> 16); }
+
+// A corner `steps` along the grid of `base` and `step` (RT_SPEC_NODE_BASE, RT_SPEC_NODE_STEP),
+// in float, a product and a sum rounded apiece in both twins (the host rounds each corner
+// outward through this very function).
+RT_SHARED vec3 nodeCorner(uvec3 steps, vec3 base, vec3 step) {
+    RT_PRECISE const vec3 corner = base + vec3(steps) * step;
+    return corner;
+}
 
 // What the kernel counts in one submission (host/render/backend.h's RenderReport adds them up):
 // primary rays, one per sample position, in two words, which a submission of large tiles
@@ -341,8 +363,8 @@ RT_STRUCT(PushConstants) {
 #ifdef __cplusplus
 static_assert(sizeof(GpuSphere) == 32 && offsetof(GpuSphere, radius) == 12 &&
               offsetof(GpuSphere, materialId) == 16 && offsetof(GpuSphere, order) == 20);
-static_assert(sizeof(GpuNode) == 32 && offsetof(GpuNode, skip) == 12 &&
-              offsetof(GpuNode, hi) == 16 && offsetof(GpuNode, leaf) == 28);
+static_assert(sizeof(GpuNode) == 16 && offsetof(GpuNode, loZHiX) == 4 &&
+              offsetof(GpuNode, hiYZ) == 8 && offsetof(GpuNode, link) == 12);
 static_assert(sizeof(GpuCellEntry) == 8 && offsetof(GpuCellEntry, nearZ) == 4);
 static_assert(sizeof(GpuMaterial) == 16 && offsetof(GpuMaterial, reflection) == 12);
 static_assert(sizeof(GpuLight) == 32 && offsetof(GpuLight, intensity) == 16);

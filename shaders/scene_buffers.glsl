@@ -17,6 +17,13 @@ layout(constant_id = RT_SPEC_CELL_ROWS) const uint CELL_ROWS = 0u;
 layout(constant_id = RT_SPEC_LIGHT_CELLS) const uint LIGHT_CELLS = 0u;
 layout(constant_id = RT_SPEC_LIGHT_TABLE) const uint LIGHT_TABLE = 0u;
 layout(constant_id = RT_SPEC_LIGHT_MARGIN) const float LIGHT_MARGIN = 0.0;
+// The BVH's grid, which its nodes' corners are steps of (layout.h's nodeCorner).
+layout(constant_id = RT_SPEC_NODE_BASE) const float NODE_BASE_X = 0.0;
+layout(constant_id = RT_SPEC_NODE_BASE + 1) const float NODE_BASE_Y = 0.0;
+layout(constant_id = RT_SPEC_NODE_BASE + 2) const float NODE_BASE_Z = 0.0;
+layout(constant_id = RT_SPEC_NODE_STEP) const float NODE_STEP_X = 0.0;
+layout(constant_id = RT_SPEC_NODE_STEP + 1) const float NODE_STEP_Y = 0.0;
+layout(constant_id = RT_SPEC_NODE_STEP + 2) const float NODE_STEP_Z = 0.0;
 // Whether the sums keep their samples' spread (adaptive sampling asks whether they agree): a
 // constant, so that a fixed grid's kernel has no code for it (lavapipe 22.3 runs both sides of
 // every branch).
@@ -31,7 +38,7 @@ layout(std430, binding = RT_BINDING_UNSETTLED) buffer Unsettled {
     uint unsettledItems[];
 };
 layout(push_constant) uniform Push { PushConstants push; };
-layout(binding = RT_BINDING_NODES) uniform textureBuffer nodeTexels;
+layout(binding = RT_BINDING_NODES) uniform utextureBuffer nodeTexels;
 layout(binding = RT_BINDING_CELLS) uniform textureBuffer cellTexels;
 
 #if defined(RT_FLOAT64) || defined(RT_PRIMARY_IN_DOUBLE)
@@ -109,9 +116,16 @@ GpuCellEntry cellAt(uint i) {
 }
 
 GpuNode nodeAt(uint i) {
-    const vec4 lo = texelFetch(nodeTexels, int(2u * i));
-    const vec4 hi = texelFetch(nodeTexels, int(2u * i + 1u));
-    return GpuNode(lo.xyz, floatBitsToUint(lo.w), hi.xyz, floatBitsToUint(hi.w));
+    const uvec4 t = texelFetch(nodeTexels, int(i));
+    return GpuNode(t.x, t.y, t.z, t.w);
+}
+
+// Node `n`'s box, its corners on the grid.
+void nodeBox(GpuNode n, out vec3 lo, out vec3 hi) {
+    const vec3 base = vec3(NODE_BASE_X, NODE_BASE_Y, NODE_BASE_Z);
+    const vec3 step = vec3(NODE_STEP_X, NODE_STEP_Y, NODE_STEP_Z);
+    lo = nodeCorner(nodeLoSteps(n), base, step);
+    hi = nodeCorner(nodeHiSteps(n), base, step);
 }
 
 #endif

@@ -26,12 +26,12 @@ vec3 walkInverse(vec3 d) {
     return safeInverse(d);
 }
 
-// Where a ray (origin, 1 / direction) enters and leaves a node's box grown by `margin`; it
+// Where a ray (origin, 1 / direction) enters and leaves a box (lo, hi) grown by `margin`; it
 // misses when entry > exit. Directions have no zero component (safeInverse above replaces
 // one by a tiny value), so no 0 * infinity appears.
-vec2 boxSpan(GpuNode node, vec3 origin, vec3 inverseDir, float margin) {
-    const vec3 a = (node.lo - vec3(margin) - origin) * inverseDir;
-    const vec3 b = (node.hi + vec3(margin) - origin) * inverseDir;
+vec2 boxSpan(vec3 lo, vec3 hi, vec3 origin, vec3 inverseDir, float margin) {
+    const vec3 a = (lo - vec3(margin) - origin) * inverseDir;
+    const vec3 b = (hi + vec3(margin) - origin) * inverseDir;
     const vec3 near = min(a, b), far = max(a, b);
     return vec2(max(max(near.x, near.y), near.z), min(min(far.x, far.y), far.z));
 }
@@ -59,9 +59,9 @@ float widestMargin(BoxGrowth growth) {
 // A node's growth: the L1 distance from the origin to the box's farthest corner bounds |f| + r
 // (f: the origin's offset from the centre) of every sphere inside it. Without a slope (seed's
 // walk, a primary ray's) it is the constant base.
-float nodeMargin(GpuNode node, vec3 origin, BoxGrowth growth) {
+float nodeMargin(vec3 lo, vec3 hi, vec3 origin, BoxGrowth growth) {
     if (growth.slope == 0.0) return growth.base;
-    const vec3 reach = max(abs(node.lo - origin), abs(node.hi - origin));
+    const vec3 reach = max(abs(lo - origin), abs(hi - origin));
     precise float margin = growth.base + growth.slope * min(reach.x + reach.y + reach.z, growth.cap);
     return margin;
 }
@@ -80,15 +80,18 @@ bool nextLeaf(inout uint node, vec3 origin, vec3 inverseDir, float low, float hi
 #ifndef RT_WITHOUT_TREE
     while (spend() && node < NODE_COUNT) {
         const GpuNode n = nodeAt(node);
-        const vec2 span = boxSpan(n, origin, inverseDir, nodeMargin(n, origin, growth));
+        vec3 lo, hi;
+        nodeBox(n, lo, hi);
+        const vec2 span = boxSpan(lo, hi, origin, inverseDir, nodeMargin(lo, hi, origin, growth));
+        const bool leaf = (n.link & RT_NODE_LEAF) != 0u;
         if (span.x > span.y || span.y < low || span.x > high) {
-            node = n.skip;
-        } else if (n.leaf == 0u) {
+            node = leaf ? node + 1u : n.link;
+        } else if (!leaf) {
             ++node;
         } else {
-            first = leafFirst(n.leaf);
-            count = leafCount(n.leaf);
-            node = n.skip;
+            first = leafFirst(n.link & ~RT_NODE_LEAF);
+            count = leafCount(n.link);
+            ++node;
             return true;
         }
     }

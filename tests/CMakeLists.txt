@@ -25,6 +25,7 @@ add_executable(raytrace_tests
   keys_test.cpp
   letterbox_test.cpp
   light_cells_test.cpp
+  node_grid_test.cpp
   merge_rounds_test.cpp
   parity_test.cpp
   parse_test.cpp

@@ -57,11 +57,11 @@ TEST(RenderMemory, CountsTheTreeAndThePrimaryCellsOfTwoVariants) {
     scene.spheres.resize(7);  // below the crossover: auto builds no tree
     const auto few = renderMemoryBytes(scene, ImageFormat::tga);
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::none), few);
-    // With a tree: 13 nodes of 32 bytes, the order (4 bytes a sphere) and two copies of the
+    // With a tree: 13 nodes of 16 bytes and their decoded boxes of 32 (the CPU twin's), the order (4 bytes a sphere) and two copies of the
     // boxes (48 bytes each); with the cells too, the table (the 80 x 60 heads and one more, and
     // every sphere in every cell at most) of 8 bytes an entry, 4800 counts, 7 spans of 16 bytes.
     // Without a tree the covers count the boxes (48 bytes each) instead.
-    const std::uint64_t tree = 13 * 32 + 7 * 4 + 2 * 48 * 7 - 48 * 7;
+    const std::uint64_t tree = 13 * (16 + 32) + 7 * 4 + 2 * 48 * 7 - 48 * 7;
     const std::uint64_t cells = (4801 + 7 * 4800) * 8 + 4 * 4800 + 7 * 16;
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::bvh) - few, 2 * tree);
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::cells) - few,
@@ -79,12 +79,12 @@ TEST(RenderMemory, CountsTheTreeAndThePrimaryCellsOfTwoVariants) {
     scene.spheres.resize(70000);
     const auto many = renderMemoryBytes(scene, ImageFormat::tga, {}, 0, Accel::none);
     EXPECT_EQ(renderMemoryBytes(scene, ImageFormat::tga) - many,
-              2 * ((139999 * 32 + 70000 * 4 + 48 * 70000) + (std::uint64_t(1) << 21) * 8 +
+              2 * ((139999 * (16 + 32) + 70000 * 4 + 48 * 70000) + (std::uint64_t(1) << 21) * 8 +
                    4 * 4800 + 70000 * 16));
     Scene huge = sized(65535, 65535);
     huge.spheres.resize(8);
     const auto plain = renderMemoryBytes(huge, ImageFormat::tga, {}, 0, Accel::none);
-    EXPECT_EQ(renderMemoryBytes(huge, ImageFormat::tga) - plain, 2 * (15 * 32 + 8 * 4 + 48 * 8));
+    EXPECT_EQ(renderMemoryBytes(huge, ImageFormat::tga) - plain, 2 * (15 * (16 + 32) + 8 * 4 + 48 * 8));
 }
 
 TEST(RenderMemory, RefusesMoreThanTheLimitNamingTheLineOfTheSize) {

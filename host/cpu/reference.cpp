@@ -176,7 +176,7 @@ void Reference<Real>::closestHit(const Buffers& scene, const RayR& ray, bool pri
         narrowed = true;
     }
     float margin = widestMargin(growth);
-    const glm::vec3 origin(ray.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(ray.dir));
+    const glm::vec3 origin(ray.origin), inverseDir = walkInverse(scene.nodeBoxes, glm::vec3(ray.dir));
     float far = RT_FLOAT_MAX;
     const bool cells = primary && scene.cellColumns != 0;
     std::uint32_t node = 0, end = 0, first, count;
@@ -239,7 +239,7 @@ bool Reference<Real>::occluded(const Buffers& scene, const RayR& shadowRay, Real
     bool blocked = false;
     const BoxGrowth growth = rayGrowth(scene, shadowRay, uncertain);
     const float margin = widestMargin(growth);
-    const glm::vec3 origin(shadowRay.origin), inverseDir = walkInverse(scene.nodes, glm::vec3(shadowRay.dir));
+    const glm::vec3 origin(shadowRay.origin), inverseDir = walkInverse(scene.nodeBoxes, glm::vec3(shadowRay.dir));
     std::uint32_t node = 0, end = 0, first, count;
     const bool lists = lightList(scene, light, fromLight, margin, node, end);
     const float reach = gpu::lightReach(float(lightDistance), margin);

@@ -48,7 +48,7 @@ void closestSphere(const SceneBuffers& scene, const Ray& r, bool primary, float&
         return;
     }
     std::uint32_t closestOrder = 0;
-    const glm::vec3 inverseDir = walkInverse(scene.nodes, r.dir);
+    const glm::vec3 inverseDir = walkInverse(scene.nodeBoxes, r.dir);
     const bool cells = primary && scene.cellColumns != 0;
     std::uint32_t node = 0, end = 0, first, count;
     if (cells) cellList(scene, r.start, node, end);
@@ -75,7 +75,7 @@ bool inShadow(const SceneBuffers& scene, const Ray& lightRay, float t, std::uint
             if (hitSphere(lightRay, s, t)) return true;
         return false;
     }
-    const glm::vec3 inverseDir = walkInverse(scene.nodes, lightRay.dir);
+    const glm::vec3 inverseDir = walkInverse(scene.nodeBoxes, lightRay.dir);
     std::uint32_t node = 0, end = 0, first, count;
     const bool lists = lightList(scene, light, fromLight, 0.0f, node, end);
     const float reach = gpu::lightReach(t, 0.0f);

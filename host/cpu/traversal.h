@@ -3,6 +3,7 @@
 #pragma once
 
 #include "layout.h"
+#include "scene/prepare.h"
 
 #include <glm/common.hpp>
 #include <glm/vec2.hpp>
@@ -22,14 +23,14 @@ inline glm::vec3 safeInverse(glm::vec3 d) {
 
 // What nextLeaf's box tests take of a ray's direction: 1 / d, worked out only where there is a
 // tree to walk (without one nextLeaf tests no box).
-inline glm::vec3 walkInverse(std::span<const gpu::GpuNode> nodes, glm::vec3 d) {
+inline glm::vec3 walkInverse(std::span<const NodeBox> nodes, glm::vec3 d) {
     return nodes.empty() ? glm::vec3(0.0f) : safeInverse(d);
 }
 
-inline glm::vec2 boxSpan(const gpu::GpuNode& node, glm::vec3 origin, glm::vec3 inverseDir,
+inline glm::vec2 boxSpan(glm::vec3 lo, glm::vec3 hi, glm::vec3 origin, glm::vec3 inverseDir,
                          float margin) {
-    const glm::vec3 a = (node.lo - glm::vec3(margin) - origin) * inverseDir;
-    const glm::vec3 b = (node.hi + glm::vec3(margin) - origin) * inverseDir;
+    const glm::vec3 a = (lo - glm::vec3(margin) - origin) * inverseDir;
+    const glm::vec3 b = (hi + glm::vec3(margin) - origin) * inverseDir;
     const glm::vec3 near = glm::min(a, b), far = glm::max(a, b);
     return {std::max(std::max(near.x, near.y), near.z), std::min(std::min(far.x, far.y), far.z)};
 }
@@ -44,13 +45,15 @@ inline BoxGrowth noGrowth() { return {0.0f, 0.0f, 0.0f}; }
 
 inline float widestMargin(BoxGrowth growth) { return growth.base + growth.slope * growth.cap; }
 
-inline float nodeMargin(const gpu::GpuNode& node, glm::vec3 origin, BoxGrowth growth) {
+inline float nodeMargin(glm::vec3 lo, glm::vec3 hi, glm::vec3 origin, BoxGrowth growth) {
     if (growth.slope == 0.0f) return growth.base;
-    const glm::vec3 reach = glm::max(glm::abs(node.lo - origin), glm::abs(node.hi - origin));
+    const glm::vec3 reach = glm::max(glm::abs(lo - origin), glm::abs(hi - origin));
     return growth.base + growth.slope * std::min(reach.x + reach.y + reach.z, growth.cap);
 }
 
-inline bool nextLeaf(std::span<const gpu::GpuNode> nodes, std::uint32_t sphereCount,
+// The kernel decodes a node's box as it visits it (shaders/scene_buffers.glsl's nodeBox); the
+// twin reads the boxes the host decoded once (host/accel/node_grid.h's NodeBox), the same floats.
+inline bool nextLeaf(std::span<const NodeBox> nodes, std::uint32_t sphereCount,
                      std::uint32_t& node, glm::vec3 origin, glm::vec3 inverseDir, float low,
                      float high, BoxGrowth growth, std::uint32_t& first, std::uint32_t& count) {
     if (nodes.empty()) {
@@ -61,16 +64,18 @@ inline bool nextLeaf(std::span<const gpu::GpuNode> nodes, std::uint32_t sphereCo
         return more;
     }
     while (node < nodes.size()) {
-        const gpu::GpuNode& n = nodes[node];
-        const glm::vec2 span = boxSpan(n, origin, inverseDir, nodeMargin(n, origin, growth));
+        const NodeBox& n = nodes[node];
+        const glm::vec3 lo = n.lo, hi = n.hi;
+        const glm::vec2 span = boxSpan(lo, hi, origin, inverseDir, nodeMargin(lo, hi, origin, growth));
+        const bool leaf = (n.link & RT_NODE_LEAF) != 0;
         if (span.x > span.y || span.y < low || span.x > high) {
-            node = n.skip;
-        } else if (n.leaf == 0) {
+            node = leaf ? node + 1 : n.link;
+        } else if (!leaf) {
             ++node;
         } else {
-            first = gpu::leafFirst(n.leaf);
-            count = gpu::leafCount(n.leaf);
-            node = n.skip;
+            first = gpu::leafFirst(n.link & ~RT_NODE_LEAF);
+            count = gpu::leafCount(n.link);
+            ++node;
             return true;
         }
     }
@@ -123,8 +128,8 @@ bool nextBlockers(const Buffers& scene, bool lists, std::uint32_t& node, std::ui
                   float reach, glm::vec3 origin, glm::vec3 inverseDir, float low, float high,
                   BoxGrowth growth, std::uint32_t& first, std::uint32_t& count) {
     if (lists) return nextCandidate(scene.cells, node, end, 0.0f, 0.0f, reach, first, count);
-    return nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir, low,
-                    high, growth, first, count);
+    return nextLeaf(scene.nodeBoxes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
+                    low, high, growth, first, count);
 }
 
 template <class Buffers>
@@ -134,8 +139,8 @@ bool nextSpheres(const Buffers& scene, bool cells, std::uint32_t& node, std::uin
     if (cells)
         return nextCandidate(scene.cells, node, end, origin.z, widestMargin(growth), high, first,
                              count);
-    return nextLeaf(scene.nodes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir, low,
-                    high, growth, first, count);
+    return nextLeaf(scene.nodeBoxes, std::uint32_t(scene.spheres.size()), node, origin, inverseDir,
+                    low, high, growth, first, count);
 }
 
 }  // namespace rt::cpu

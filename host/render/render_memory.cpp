@@ -1,6 +1,7 @@
 #include "render/render_memory.h"
 
 #include "accel/light_cells.h"
+#include "accel/node_grid.h"
 #include "accel/primary_cells.h"
 #include "base/errors.h"
 #include "layout.h"
@@ -15,7 +16,7 @@ namespace rt {
 namespace {
 
 // One variant's tree and primary rays' lists (host/scene/acceleration.cpp), at most: a tree of
-// 2n - 1 nodes over n spheres, its order of them and the two copies of their boxes it is built
+// 2n - 1 nodes over n spheres (each as the kernel reads it and as the CPU twin does), its order of them and the two copies of their boxes it is built
 // from (48 bytes each); the lists' table of at most maxCellEntries entries, and the counts and
 // spans buildPrimaryCells keeps while it fills them, unless the table's heads alone are over;
 // and the shadow rays' lists (lightCellsBytes), copied after the primary rays' into one array
@@ -23,7 +24,7 @@ namespace {
 std::uint64_t accelerationBytes(const Scene& scene, Accel accel) {
     const std::uint64_t n = scene.spheres.size();
     if (!usesBvh(n, accel)) return 0;
-    const std::uint64_t tree = (2 * n - 1) * sizeof(gpu::GpuNode) + 4 * n + 2 * 48 * n;
+    const std::uint64_t tree = (2 * n - 1) * (sizeof(gpu::GpuNode) + sizeof(NodeBox)) + 4 * n + 2 * 48 * n;
     if (accel == Accel::bvh) return tree;
     const std::uint64_t cells =
         std::uint64_t(cellsAcross(scene.width)) * cellsAcross(scene.height);

@@ -3,6 +3,7 @@
 #include "accel/bvh.h"
 #include "accel/float_bounds.h"
 #include "accel/light_cells.h"
+#include "accel/node_grid.h"
 #include "accel/primary_cells.h"
 #include "layout.h"
 
@@ -109,6 +110,8 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
     const auto growth = visitVariant(variant, [](auto row) { return &decltype(row)::boxGrowth; });
     buffers.sceneExtent = floatAbove(extent.size);
     buffers.nodes.clear();
+    buffers.nodeGrid = {};
+    buffers.nodeBoxes.clear();
     buffers.cellColumns = buffers.cellRows = 0;
     buffers.lightCells = buffers.lightTable = 0;
     buffers.lightMargin = 0;
@@ -154,13 +157,9 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
             }
         }
     }
-    for (const BvhNode& n : bvh.nodes)
-        buffers.nodes.push_back({
-            .lo = {floatBelow(n.bounds.lo.x), floatBelow(n.bounds.lo.y), floatBelow(n.bounds.lo.z)},
-            .skip = n.skip,
-            .hi = {floatAbove(n.bounds.hi.x), floatAbove(n.bounds.hi.y), floatAbove(n.bounds.hi.z)},
-            .leaf = n.count == 0 ? 0u : gpu::packLeaf(n.first, n.count),
-        });
+    buffers.nodeGrid = nodeGridOver(bvh.nodes.front().bounds);
+    buffers.nodes = gridNodes(bvh, buffers.nodeGrid);
+    buffers.nodeBoxes = decodedNodes(buffers.nodes, buffers.nodeGrid);
 }
 
 template <class Real>

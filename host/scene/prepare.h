@@ -2,6 +2,7 @@
 // backends consume the very same buffers, so they start from identical bits.
 #pragma once
 
+#include "accel/node_grid.h"
 #include "accel/primary_cells.h"
 #include "layout.h"
 #include "scene/scene.h"
@@ -42,6 +43,8 @@ struct SceneBuffersOf {
     // The BVH over `spheres` (which then hold the spheres in its leaf order), or nothing: every
     // sphere is tested (host/scene/acceleration.h).
     std::vector<gpu::GpuNode> nodes;
+    NodeGrid nodeGrid;  // what the nodes' corners are steps of
+    std::vector<NodeBox> nodeBoxes;  // the nodes decoded, for the CPU twin's walks
     // Primary rays' candidate lists over the image's cells (host/accel/primary_cells.h), or none
     // (cellColumns 0): primary rays then walk the tree too, or test every sphere.
     std::uint32_t cellColumns = 0, cellRows = 0;

@@ -15,7 +15,7 @@
 namespace rt::vulkan {
 
 // A scene buffer read through a texel view: RGBA32F texels for float data (RG32F for primary
-// rays' cells), RGBA32UI for the halves of doubles (shaders/scene_buffers.glsl reads them back
+// rays' cells), RGBA32UI for the halves of doubles and for BVH nodes (shaders/scene_buffers.glsl reads them back
 // into the layout.h structs).
 struct TexelBuffer {
     template <class T>
@@ -42,7 +42,7 @@ struct SceneTexels {
         : spheres(context, scene.spheres, sceneFormat<Real>),
           materials(context, scene.materials, sceneFormat<Real>),
           lights(context, scene.lights, sceneFormat<Real>),
-          nodes(context, scene.nodes, vk::Format::eR32G32B32A32Sfloat),
+          nodes(context, scene.nodes, vk::Format::eR32G32B32A32Uint),
           cells(context, withCells ? scene.cells : std::vector<gpu::GpuCellEntry>{},
                 vk::Format::eR32G32Sfloat),
           exactSpheres(context, scene.exactSpheres, vk::Format::eR32G32B32A32Uint) {

@@ -137,6 +137,8 @@ private:
                 .lightCells = cells ? buffers.lightCells : 0u,
                 .lightTable = cells ? buffers.lightTable : 0u,
                 .lightMargin = cells ? buffers.lightMargin : 0.0f,
+                .nodeBase = {buffers.nodeGrid.base.x, buffers.nodeGrid.base.y, buffers.nodeGrid.base.z},
+                .nodeStep = {buffers.nodeGrid.step.x, buffers.nodeGrid.step.y, buffers.nodeGrid.step.z},
                 .primaryInDouble = !buffers.exactSpheres.empty()};
     }
 
@@ -146,7 +148,7 @@ private:
         const Scene& scene = job_.scene();
         const std::uint64_t texelsPerSphere = sizeof(typename GpuTypes<Real>::Sphere) / 16;
         const std::uint64_t texels =
-            std::max({buffers.spheres.size() * texelsPerSphere, buffers.nodes.size() * 2,
+            std::max({buffers.spheres.size() * texelsPerSphere, buffers.nodes.size(),
                       buffers.exactSpheres.size() * (sizeof(gpu::GpuSphereF64) / 16)});
         if (texels > device_.quirks.maxTexelBufferElements)
             throw InputError(scene.source + ": " + std::to_string(buffers.spheres.size()) +

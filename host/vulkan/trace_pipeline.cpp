@@ -72,7 +72,13 @@ vk::raii::Pipeline createPipeline(const Context& context, const vk::raii::Pipeli
                              entry(RT_SPEC_CELL_ROWS, offsetof(KernelConstants, cellRows)),
                              entry(RT_SPEC_LIGHT_CELLS, offsetof(KernelConstants, lightCells)),
                              entry(RT_SPEC_LIGHT_TABLE, offsetof(KernelConstants, lightTable)),
-                             entry(RT_SPEC_LIGHT_MARGIN, offsetof(KernelConstants, lightMargin))};
+                             entry(RT_SPEC_LIGHT_MARGIN, offsetof(KernelConstants, lightMargin)),
+                             entry(RT_SPEC_NODE_BASE, offsetof(KernelConstants, nodeBase)),
+                             entry(RT_SPEC_NODE_BASE + 1, offsetof(KernelConstants, nodeBase) + 4),
+                             entry(RT_SPEC_NODE_BASE + 2, offsetof(KernelConstants, nodeBase) + 8),
+                             entry(RT_SPEC_NODE_STEP, offsetof(KernelConstants, nodeStep)),
+                             entry(RT_SPEC_NODE_STEP + 1, offsetof(KernelConstants, nodeStep) + 4),
+                             entry(RT_SPEC_NODE_STEP + 2, offsetof(KernelConstants, nodeStep) + 8)};
     const vk::SpecializationInfo specialisation{.mapEntryCount = std::uint32_t(entries.size()),
                                                 .pMapEntries = entries.data(),
                                                 .dataSize = sizeof constants,

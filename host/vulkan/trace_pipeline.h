@@ -5,6 +5,7 @@
 
 #include "vulkan/context.h"
 
+#include <array>
 #include <cstdint>
 #include <span>
 
@@ -18,6 +19,7 @@ struct KernelConstants {
     std::uint32_t cellColumns = 0, cellRows = 0;  // primary rays' cells, 0 for none
     std::uint32_t lightCells = 0, lightTable = 0;  // shadow rays' cells, 0 for none
     float lightMargin = 0;
+    std::array<float, 3> nodeBase{}, nodeStep{};  // the tree's grid (host/accel/node_grid.h)
     // Not a constant: the build robust takes where its buffers hold exactSpheres (GpuDevice).
     bool primaryInDouble = false;
     friend auto operator<=>(const KernelConstants&, const KernelConstants&) = default;
