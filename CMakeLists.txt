@@ -166,6 +166,10 @@ add_library(raytracer_vulkan OBJECT
   host/vulkan/gpu_backend.cpp
   $<$<BOOL:${RT_PREVIEW}>:host/vulkan/swapchain.cpp host/vulkan/shown_image.cpp host/vulkan/presenter.cpp>
   ${RT_KERNEL_HEADERS})
+# The SPIR-V is embedded here: rebuilt whenever a kernel is, whatever the compiler's dependency
+# file recorded (ninja's log once lost this object's entry, and edited kernels stayed out of the
+# binaries that were measured: docs/performance.md, section 9). The same for the variants below.
+set_source_files_properties(host/vulkan/shaders.cpp PROPERTIES OBJECT_DEPENDS "${RT_KERNEL_HEADERS}")
 target_include_directories(raytracer_vulkan PRIVATE host shaders ${RT_GENERATED_DIR})
 target_compile_definitions(raytracer_vulkan PUBLIC VULKAN_HPP_NO_CONSTRUCTORS VULKAN_HPP_NO_SMART_HANDLE)
 target_link_libraries(raytracer_vulkan PRIVATE Vulkan::Headers glm::glm)
@@ -199,6 +203,7 @@ foreach(variant storage uniform texel)
 endforeach()
 rt_add_kernel(variantStorageBroadcastSpv variants/storage_broadcast.comp)
 add_executable(raytrace-kernel-variants bench/kernel_variants.cpp ${RT_KERNEL_HEADERS})
+set_source_files_properties(bench/kernel_variants.cpp PROPERTIES OBJECT_DEPENDS "${RT_KERNEL_HEADERS}")
 target_include_directories(raytrace-kernel-variants PRIVATE ${RT_GENERATED_DIR})
 target_link_libraries(raytrace-kernel-variants PRIVATE raytracer CLI11::CLI11 Vulkan::Headers)
 target_compile_definitions(raytrace-kernel-variants PRIVATE VULKAN_HPP_NO_CONSTRUCTORS VULKAN_HPP_NO_SMART_HANDLE)
