@@ -120,7 +120,7 @@ void closestHit(RayR ray, bool primary, int leaving, bool leavingInside, bool un
     // No tree: every sphere, as the walk's one leaf would give them (charged as that walk spends).
     if (!spendAll(SPHERE_COUNT + 3u)) return;
     [[dont_unroll]] for (uint k = 0u; k < SPHERE_COUNT; ++k)
-        considerHit(ray, int(k), sphereAt(k), leaving, leavingInside, hit, hitOrder,
+        considerHit(ray, int(k), sphereShapeAt(k), leaving, leavingInside, hit, hitOrder,
                     nearestOther, doubt);
 #else
     REAL leastReach = REAL_MAX;
@@ -192,7 +192,7 @@ bool occluded(RayR shadowRay, REAL lightDistance, REAL distanceError, int leavin
     if (!spendAll(SPHERE_COUNT + 3u)) return blocked;
     [[dont_unroll]] for (uint k = 0u; k < SPHERE_COUNT; ++k) {
         if (int(k) == leaving) continue;
-        if (considerBlocker(shadowRay, sphereAt(k), lightDistance, distanceError, blocked, doubt))
+        if (considerBlocker(shadowRay, sphereShapeAt(k), lightDistance, distanceError, blocked, doubt))
             return true;
     }
 #else

@@ -75,6 +75,13 @@ GpuSphereF64 sphereAt(uint i) {
                        texelFetch(sphereTexels, int(4u * i + 2u)));
 }
 
+// Without a tree, sphere i's geometry alone: its order is i, and the loops need no material.
+GpuSphereF64 sphereShapeAt(uint i) {
+    const dvec2 zRadius = doublesOf(texelFetch(sphereTexels, int(4u * i + 1u)));
+    return GpuSphereF64(dvec3(doublesOf(texelFetch(sphereTexels, int(4u * i))), zRadius.x),
+                        zRadius.y, 0u, i, 0u, 0u, 0u, 0u, 0u, 0u);
+}
+
 GpuMaterialF64 materialAt(uint i) {
     const dvec2 rg = doublesOf(texelFetch(materialTexels, int(2u * i)));
     const dvec2 bReflection = doublesOf(texelFetch(materialTexels, int(2u * i + 1u)));
@@ -97,6 +104,12 @@ GpuSphere sphereAt(uint i) {
     const vec4 geometry = texelFetch(sphereTexels, int(2u * i));
     const uvec4 ids = floatBitsToUint(texelFetch(sphereTexels, int(2u * i + 1u)));
     return GpuSphere(geometry.xyz, geometry.w, ids.x, ids.y, 0u, 0u);
+}
+
+// Without a tree, sphere i's geometry alone: its order is i, and the loops need no material.
+GpuSphere sphereShapeAt(uint i) {
+    const vec4 geometry = texelFetch(sphereTexels, int(2u * i));
+    return GpuSphere(geometry.xyz, geometry.w, 0u, i, 0u, 0u);
 }
 
 GpuMaterial materialAt(uint i) {
