@@ -77,9 +77,8 @@ GpuSphereF64 sphereAt(uint i) {
 
 // Without a tree, sphere i's geometry alone: its order is i, and the loops need no material.
 GpuSphereF64 sphereShapeAt(uint i) {
-    const dvec2 zRadius = doublesOf(texelFetch(sphereTexels, int(4u * i + 1u)));
-    return GpuSphereF64(dvec3(doublesOf(texelFetch(sphereTexels, int(4u * i))), zRadius.x),
-                        zRadius.y, 0u, i, 0u, 0u, 0u, 0u, 0u, 0u);
+    return sphereF64Of(texelFetch(sphereTexels, int(4u * i)),
+                       texelFetch(sphereTexels, int(4u * i + 1u)), uvec4(0u, i, 0u, 0u));
 }
 
 GpuMaterialF64 materialAt(uint i) {

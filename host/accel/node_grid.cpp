@@ -60,16 +60,17 @@ std::vector<gpu::GpuNode> gridNodes(const Bvh& bvh, const NodeGrid& grid) {
             lo[axis] = stepBelow(grid, axis, n.bounds.lo[axis]);
             hi[axis] = stepAbove(grid, axis, n.bounds.hi[axis]);
         }
+        const std::uint32_t leaf = n.count == 0 ? 0 : gpu::packLeaf(n.first, n.count);
         // A leaf is followed by the next node, which the walk takes without a link.
         if (n.count != 0 && n.skip != i + 1) throw std::logic_error("a BVH leaf's skip is not the next node");
-        if (n.count != 0 && gpu::packLeaf(n.first, n.count) >= RT_NODE_LEAF)
+        if (leaf >= RT_NODE_LEAF)
             throw std::length_error("a BVH leaf's first sphere " + std::to_string(n.first) +
                                     " is beyond what a node can name");
         nodes.push_back({
             .loXY = lo.x | (lo.y << 16),
             .loZHiX = lo.z | (hi.x << 16),
             .hiYZ = hi.y | (hi.z << 16),
-            .link = n.count == 0 ? n.skip : RT_NODE_LEAF | gpu::packLeaf(n.first, n.count),
+            .link = n.count == 0 ? n.skip : RT_NODE_LEAF | leaf,
         });
     }
     return nodes;

@@ -16,15 +16,16 @@ namespace rt {
 namespace {
 
 // One variant's tree and primary rays' lists (host/scene/acceleration.cpp), at most: a tree of
-// 2n - 1 nodes over n spheres (each as the kernel reads it and as the CPU twin does), its order of them and the two copies of their boxes it is built
-// from (48 bytes each); the lists' table of at most maxCellEntries entries, and the counts and
+// 2n - 1 nodes over n spheres (each as the kernel reads it and as the CPU twin does), its order
+// of them and the two copies of their boxes it is built from (48 bytes each); the lists' table of at most maxCellEntries entries, and the counts and
 // spans buildPrimaryCells keeps while it fills them, unless the table's heads alone are over;
 // and the shadow rays' lists (lightCellsBytes), copied after the primary rays' into one array
 // (so the primary table once more).
 std::uint64_t accelerationBytes(const Scene& scene, Accel accel) {
     const std::uint64_t n = scene.spheres.size();
     if (!usesBvh(n, accel)) return 0;
-    const std::uint64_t tree = (2 * n - 1) * (sizeof(gpu::GpuNode) + sizeof(NodeBox)) + 4 * n + 2 * 48 * n;
+    const std::uint64_t tree =
+        (2 * n - 1) * (sizeof(gpu::GpuNode) + sizeof(NodeBox)) + 4 * n + 2 * 48 * n;
     if (accel == Accel::bvh) return tree;
     const std::uint64_t cells =
         std::uint64_t(cellsAcross(scene.width)) * cellsAcross(scene.height);

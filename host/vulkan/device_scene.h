@@ -15,8 +15,8 @@
 namespace rt::vulkan {
 
 // A scene buffer read through a texel view: RGBA32F texels for float data (RG32F for primary
-// rays' cells), RGBA32UI for the halves of doubles and for BVH nodes (shaders/scene_buffers.glsl reads them back
-// into the layout.h structs).
+// rays' cells), RGBA32UI for the halves of doubles and for BVH nodes (shaders/scene_buffers.glsl
+// reads them back into the layout.h structs).
 struct TexelBuffer {
     template <class T>
     TexelBuffer(const Context& context, const std::vector<T>& data, vk::Format format)
