@@ -179,6 +179,30 @@ TEST(Acceleration, StatsSayWhichAndWhy) {
               std::string::npos);
 }
 
+TEST(Acceleration, BoxesBeyondFloatsRangeTraceWithoutATree) {
+    // A light 3e23 away: seed's growth, which squares the scene's extent, takes every box beyond
+    // float's range, where a box culls nothing and the nodes' grid cannot reach (scene-fuzz
+    // found the NaN it decoded). Every sphere is then tested, as with --accel none.
+    Scene scene = randomScene({.seed = 3, .spheres = 16, .width = 32, .height = 24});
+    EXPECT_FALSE(prepareSeed(scene).nodes.empty());
+    scene.lights.front().position.y = 3e23;
+    for (const Accel accel : {Accel::automatic, Accel::bvh, Accel::cells}) {
+        const SceneBuffers seed = prepareSeed(scene, accel);
+        EXPECT_TRUE(seed.nodes.empty()) << accelName(accel);
+        EXPECT_EQ(seed.cellColumns, 0u) << accelName(accel);
+        EXPECT_EQ(describeAcceleration(seed, accel),
+                  "accel: none, every ray tests all 16 spheres (its boxes reach beyond float's "
+                  "range: a box there culls nothing)");
+    }
+    // The reference variants' growth is linear in the extent: they keep their tree.
+    EXPECT_FALSE(prepareReference<float>(scene).nodes.empty());
+    RenderReport report;
+    EXPECT_EQ(test::cpu().render(scene, {.method = Method::seed}, report),
+              test::cpu().render(scene, {.method = Method::seed, .accel = Accel::none}, report));
+    EXPECT_EQ(test::gpu().render(scene, {.method = Method::seed}, report),
+              test::cpu().render(scene, {.method = Method::seed}, report));
+}
+
 TEST(Acceleration, TheTreeKeepsEverySphereAndItsFileOrder) {
     const Scene scene = sceneFor({27, 300, 100, 100, 20});
     const SceneBuffers buffers = prepareReference<float>(scene, Accel::bvh);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -97,6 +98,24 @@ TEST(NodeGrid, ALeafBeyondWhatANodeCanNameIsRefused) {
     EXPECT_THROW(gridNodes(bvh, grid), std::length_error);
     bvh.nodes.front().first = (1u << 27) - 1;
     EXPECT_EQ(gridNodes(bvh, grid).front().link, RT_NODE_LEAF | gpu::packLeaf((1u << 27) - 1, 1));
+}
+
+TEST(NodeGrid, ARootBeyondFloatsRangeIsRefused) {
+    // Float's largest finite value holds; a corner that rounds outward to infinity does not
+    // (the grid's base or step would be infinite, and decode as NaN).
+    const double largest = std::numeric_limits<float>::max();
+    const Box finite{glm::dvec3(-largest), glm::dvec3(largest)};
+    EXPECT_TRUE(gridCanHold(finite));
+    const NodeGrid grid = nodeGridOver(finite);
+    EXPECT_GE(decoded(grid, 0, RT_NODE_STEPS), largest);
+    EXPECT_LE(decoded(grid, 0, 0), -largest);
+    for (int axis = 0; axis < 3; ++axis)
+        for (const double beyond : {-1e39, 1e39}) {
+            Box box = finite;
+            (beyond < 0 ? box.lo : box.hi)[axis] = beyond;
+            EXPECT_FALSE(gridCanHold(box)) << "axis " << axis << ", " << beyond;
+            EXPECT_THROW(nodeGridOver(box), std::domain_error);
+        }
 }
 
 }  // namespace

@@ -39,7 +39,15 @@ std::uint32_t stepAbove(const NodeGrid& grid, int axis, double v) {
 
 }  // namespace
 
+bool gridCanHold(const Box& root) {
+    for (int axis = 0; axis < 3; ++axis)
+        if (!std::isfinite(floatBelow(root.lo[axis])) || !std::isfinite(floatAbove(root.hi[axis])))
+            return false;
+    return true;
+}
+
 NodeGrid nodeGridOver(const Box& root) {
+    if (!gridCanHold(root)) throw std::domain_error("a BVH's root box reaches beyond float's range");
     NodeGrid grid;
     for (int axis = 0; axis < 3; ++axis) {
         grid.base[axis] = floatBelow(root.lo[axis]);

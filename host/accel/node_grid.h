@@ -19,8 +19,13 @@ struct NodeGrid {
     glm::vec3 step{0.0f};
 };
 
+// Whether a grid can hold `root`: its corners rounded outward to float are finite (an infinite
+// base or step would decode as NaN).
+bool gridCanHold(const Box& root);
+
 // The grid over `root`: base at or below its lowest corner, and RT_NODE_STEPS steps at or
-// beyond its highest, in the kernels' own float decoding (gpu::nodeCorner).
+// beyond its highest, in the kernels' own float decoding (gpu::nodeCorner). Throws
+// std::domain_error where gridCanHold(root) is false.
 NodeGrid nodeGridOver(const Box& root);
 
 // The tree's nodes, their boxes on `grid` (which must be nodeGridOver the root's box).

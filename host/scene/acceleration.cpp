@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rt {
 
@@ -34,6 +35,19 @@ SceneExtent extentOf(const SceneBuffersOf<Real>& buffers, double startZ) {
     }
     const glm::dvec3 corner = glm::max(glm::abs(b.lo), glm::abs(b.hi));
     return {b.lo, b.hi, glm::length(b.hi - b.lo), corner.x + corner.y + corner.z};
+}
+
+// Whether the nodes' grid can hold the spheres' boxes. A box beyond float's range culls nothing
+// (a scene 1e19 across, where seed's growth squares the extent), so such a scene traces every
+// sphere without a tree, as its walk would have to.
+bool treeCanHold(const std::vector<Box>& boxes) {
+    const double inf = std::numeric_limits<double>::infinity();
+    Box root{glm::dvec3(inf), glm::dvec3(-inf)};
+    for (const Box& b : boxes) {
+        root.lo = glm::min(root.lo, b.lo);
+        root.hi = glm::max(root.hi, b.hi);
+    }
+    return gridCanHold(root);
 }
 
 // The float slab test's own rounding, which every variant's boxes allow for.
@@ -126,7 +140,7 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
     buffers.cover = variant == Variant::seed || buffers.maxBounces > 0
                         ? primaryCover(boxes, buffers.width, buffers.height, primaryPad(variant, buffers))
                         : PrimaryCover{};
-    if (!usesBvh(buffers.spheres.size(), accel)) return;
+    if (!usesBvh(buffers.spheres.size(), accel) || !treeCanHold(boxes)) return;
 
     const Bvh bvh = buildBvh(boxes);
     auto spheres = buffers.spheres;
@@ -165,7 +179,9 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
 template <class Real>
 std::string describeAcceleration(const SceneBuffersOf<Real>& buffers, Accel asked) {
     const std::string crossover = std::to_string(bvhCrossover);
-    const std::string why = asked != Accel::automatic ? std::string(" (--accel ") + accelName(asked) + ")"
+    const bool unbounded = buffers.nodes.empty() && usesBvh(buffers.spheres.size(), asked);
+    const std::string why = unbounded ? " (its boxes reach beyond float's range: a box there culls nothing)"
+                            : asked != Accel::automatic ? std::string(" (--accel ") + accelName(asked) + ")"
                             : buffers.nodes.empty()  ? " (auto: a BVH pays from " + crossover + " spheres on)"
                                                      : " (auto: " + crossover + " spheres or more)";
     if (buffers.nodes.empty())
