@@ -32,7 +32,9 @@ add_test(NAME SceneFuzz.seedCorpus
          COMMAND ${CMAKE_COMMAND} -DCORPUS=${corpus} -DSCENES=${PROJECT_SOURCE_DIR}/scenes
                  -DTESTS=$<TARGET_FILE:raytrace_tests> -P ${PROJECT_SOURCE_DIR}/fuzz/seed_corpus.cmake)
 set_tests_properties(SceneFuzz.seedCorpus PROPERTIES FIXTURES_SETUP fuzzCorpus)
-# A fixed count, not a time: the same inputs on every machine (-seed), however fast it is.
+# A fixed count, not a time: as much fuzzing on every machine, however fast it is. The seed
+# fixes where it starts, not its whole path: two runs on the same seed corpus reach different
+# inputs after a few thousand (measured 2026-12-25, with -reload=0 and without ASLR too).
 # About 10 s here; the inputs it finds go into the corpus folder, crashes beside it.
 add_test(NAME SceneFuzz.shortRun
          COMMAND ${RT_FUZZ_BUILD}/fuzz/scene-fuzz -runs=30000 -seed=1 -max_len=4096
