@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace rt {
 
@@ -35,19 +34,6 @@ SceneExtent extentOf(const SceneBuffersOf<Real>& buffers, double startZ) {
     }
     const glm::dvec3 corner = glm::max(glm::abs(b.lo), glm::abs(b.hi));
     return {b.lo, b.hi, glm::length(b.hi - b.lo), corner.x + corner.y + corner.z};
-}
-
-// Whether the nodes' grid can hold the spheres' boxes. A box beyond float's range culls nothing
-// (a scene 1e19 across, where seed's growth squares the extent), so such a scene traces every
-// sphere without a tree, as its walk would have to.
-bool treeCanHold(const std::vector<Box>& boxes) {
-    const double inf = std::numeric_limits<double>::infinity();
-    Box root{glm::dvec3(inf), glm::dvec3(-inf)};
-    for (const Box& b : boxes) {
-        root.lo = glm::min(root.lo, b.lo);
-        root.hi = glm::max(root.hi, b.hi);
-    }
-    return gridCanHold(root);
 }
 
 // The float slab test's own rounding, which every variant's boxes allow for.
@@ -140,9 +126,13 @@ void accelerate(SceneBuffersOf<Real>& buffers, Variant variant, Accel accel) {
     buffers.cover = variant == Variant::seed || buffers.maxBounces > 0
                         ? primaryCover(boxes, buffers.width, buffers.height, primaryPad(variant, buffers))
                         : PrimaryCover{};
-    if (!usesBvh(buffers.spheres.size(), accel) || !treeCanHold(boxes)) return;
+    if (!usesBvh(buffers.spheres.size(), accel)) return;
 
     const Bvh bvh = buildBvh(boxes);
+    // A root beyond float's range (a scene 1e19 across, where seed's growth squares the extent)
+    // is more than the nodes' grid can hold, and its boxes would cull nothing: such a scene
+    // traces every sphere without a tree, as its walk would have to.
+    if (!gridCanHold(bvh.nodes.front().bounds)) return;
     auto spheres = buffers.spheres;
     for (std::size_t i = 0; i < bvh.order.size(); ++i) buffers.spheres[i] = spheres[bvh.order[i]];
     if (accel != Accel::bvh) {
